@@ -7,3 +7,4 @@ pub mod parameterization;
 pub mod report;
 pub mod ring;
 pub mod shell_of_revolution;
+pub mod sidewall_mass;

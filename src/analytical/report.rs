@@ -166,6 +166,47 @@ pub struct ParamsReport {
     pub inputs: ParameterizationInput,
     /// k_3 from the other equation (Eq. 20 when Eq. 21 was used and vice versa), N/m3.
     pub radial_stiffness_other_equation: f64,
+    /// The mass outside the treadband as the model lumps it.
+    pub sidewall_mass: crate::config::SidewallMass,
+    /// The construction estimate it defaults to (`analytical::sidewall_mass`).
+    pub sidewall_mass_estimate: Option<super::sidewall_mass::SidewallMassEstimate>,
+    /// The treadband ring's mass rho h b 2 pi R (kg).
+    pub treadband_mass: f64,
+}
+
+impl ParamsReport {
+    /// The sidewall mass paragraph of `tyrering params`: the estimate's breakdown and the split.
+    pub fn mass_text(&self) -> String {
+        let m = &self.sidewall_mass;
+        let mut t = String::new();
+        if let Some(e) = &self.sidewall_mass_estimate {
+            t.push_str(&format!(
+                "construction estimate (analytical::sidewall_mass, docs/sidewall.md): walls {:.3} kg (Fig. 8 arc R_s {:.1} mm, theta_s {:.1} deg, length {:.1} mm), bead wire {:.3} kg, apex {:.3} kg: {:.3} kg
+",
+                e.wall,
+                1e3 * e.arc_radius,
+                e.arc_angle_deg,
+                1e3 * e.arc_length,
+                e.bead_wire,
+                e.apex,
+                e.total()
+            ));
+        }
+        t.push_str(&format!(
+            "sidewall mass {:.3} kg (from {}; treadband ring {:.3} kg, tyre {:.3} kg): walls {:.3} + beads {:.3} kg; on the ring edges {:.3} kg ({:.3} of the walls), on the bead seats {:.3} kg
+",
+            m.total(),
+            m.source,
+            self.treadband_mass,
+            self.treadband_mass + m.total(),
+            m.wall,
+            m.beads,
+            m.on_ring(),
+            m.ring_fraction,
+            m.on_rim()
+        ));
+        t
+    }
 }
 
 /// The `params` analysis. `exact` selects Eq. 20 for k_3 (overriding the config's choice).
@@ -199,6 +240,9 @@ pub fn params_report(c: &Config, exact: bool) -> Result<ParamsReport, ConfigErro
         axial_damping: p.axial_damping,
         inputs: input,
         radial_stiffness_other_equation: other_k3,
+        sidewall_mass: c.sidewall_mass(),
+        sidewall_mass_estimate: c.sidewall_mass_estimate(),
+        treadband_mass: c.treadband_mass(),
     })
 }
 

@@ -653,7 +653,7 @@ fn run(cli: Cli) -> Result<()> {
             let text = format!(
                 "sidewall parameterization (Section 3.3) from the measured modes:\n\
                  axial {:.2} Hz / {:.2} %, torsion {:.2} Hz / {:.2} %, (1,0) {:.2} Hz / {:.2} %, ring mass {:.4} kg/m2\n\n{}\n\
-                 k_3 from the other (1,0) equation: {:.5e} N/m3 ({:+.2} %)\n",
+                 k_3 from the other (1,0) equation: {:.5e} N/m3 ({:+.2} %)\n{}",
                 r.inputs.axial.frequency_hz,
                 100.0 * r.inputs.axial.damping_ratio,
                 r.inputs.torsion.frequency_hz,
@@ -664,6 +664,7 @@ fn run(cli: Cli) -> Result<()> {
                 r.table().to_text(),
                 r.radial_stiffness_other_equation,
                 100.0 * (r.radial_stiffness_other_equation / r.radial_stiffness - 1.0),
+                r.mass_text(),
             );
             common.emit(&text, &r, &r.table())
         }

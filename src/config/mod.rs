@@ -18,6 +18,37 @@ pub use validate::ConfigError;
 pub use wheel::{Wheel, WheelDisk, WheelImport, WheelMesh, WheelRim};
 
 use crate::analytical::parameterization::{self, SidewallParameters};
+use crate::analytical::sidewall_mass::{self, SidewallArc, SidewallMassEstimate};
+
+/// The mass outside the treadband ring as the model lumps it ([`Config::sidewall_mass`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SidewallMass {
+    /// Both sidewall walls (kg).
+    pub wall: f64,
+    /// Both beads (kg), on the rim.
+    pub beads: f64,
+    /// Fraction of the wall on the ring edges (-).
+    pub ring_fraction: f64,
+    /// Where the total comes from: `"sidewall.mass"`, `"tyre.mass"` or `"construction estimate"`.
+    pub source: &'static str,
+}
+
+impl SidewallMass {
+    /// Everything outside the treadband ring (kg).
+    pub fn total(&self) -> f64 {
+        self.wall + self.beads
+    }
+
+    /// Lumped on the two ring edges (kg): the wall's ring share.
+    pub fn on_ring(&self) -> f64 {
+        self.ring_fraction * self.wall
+    }
+
+    /// Lumped on the two bead seats of the rim (kg): the beads and the rest of the wall.
+    pub fn on_rim(&self) -> f64 {
+        self.total() - self.on_ring()
+    }
+}
 
 /// The paper's tyre, commented, as `tyrering init` writes it.
 pub const DEFAULT_TOML: &str = include_str!("default.toml");
@@ -130,6 +161,82 @@ impl Config {
                 self.tyre.sidewall_height,
             )
         })
+    }
+
+    /// Mass of the treadband ring `rho h b 2 pi R` (kg), Table 3.
+    pub fn treadband_mass(&self) -> f64 {
+        sidewall_mass::treadband_mass(
+            self.treadband.density,
+            self.treadband.thickness,
+            self.treadband.width,
+            self.mid_surface_radius(),
+        )
+    }
+
+    /// The two sidewall arcs of Fig. 8 (left, right), from the cavity cross-section: bead heel
+    /// (the rim profile's end points) to the treadband edge `(b/2, R_out - h)`, bulging to
+    /// `cavity.section_width / 2`. `None` when the geometry has no such arc (the cavity
+    /// validation rejects it).
+    pub fn sidewall_arcs(&self) -> Option<[SidewallArc; 2]> {
+        let (section, _) = crate::mesh::cavity::from_config(self);
+        let pts = &section.rim.points;
+        let (first, last) = (*pts.first()?, *pts.last()?);
+        let ring_r = section.tread_inner_radius;
+        let half_b = 0.5 * section.tread_width;
+        let half_w = 0.5 * self.cavity.section_width;
+        Some([
+            SidewallArc::through(first, [half_b, ring_r], half_w)?,
+            SidewallArc::through(last, [half_b, ring_r], half_w)?,
+        ])
+    }
+
+    /// The construction estimate of the mass outside the treadband
+    /// ([`sidewall_mass::estimate`]); `None` when the geometry has no sidewall arc.
+    pub fn sidewall_mass_estimate(&self) -> Option<SidewallMassEstimate> {
+        let arcs = self.sidewall_arcs()?;
+        let (section, _) = crate::mesh::cavity::from_config(self);
+        let pts = &section.rim.points;
+        let bead_radius = 0.5 * (pts.first()?[1] + pts.last()?[1]);
+        Some(sidewall_mass::estimate(arcs, bead_radius))
+    }
+
+    /// The mass outside the treadband ring (kg) and where it comes from: `sidewall.mass`, else
+    /// `tyre.mass` less the treadband's, else the construction estimate.
+    pub fn sidewall_mass_total(&self) -> (f64, &'static str) {
+        match (self.sidewall.mass, self.tyre.mass) {
+            (Some(m), _) => (m, "sidewall.mass"),
+            (None, Some(t)) => ((t - self.treadband_mass()).max(0.0), "tyre.mass"),
+            (None, None) => (
+                self.sidewall_mass_estimate().map_or(0.0, |e| e.total()),
+                "construction estimate",
+            ),
+        }
+    }
+
+    /// The mass outside the treadband ring and its split (Section 3.3, `analytical::sidewall_mass`):
+    /// - total: `sidewall.mass`, else `tyre.mass` less the treadband's, else the construction
+    ///   estimate (walls + beads);
+    /// - beads: `sidewall.bead_mass`, else the estimate's bead fraction of the total;
+    /// - wall on the ring edges: `sidewall.ring_mass_fraction`, else the kinetic-energy-consistent
+    ///   share of the Fig. 8 arc.
+    ///
+    /// For a validated config.
+    pub fn sidewall_mass(&self) -> SidewallMass {
+        let est = self.sidewall_mass_estimate();
+        let s = &self.sidewall;
+        let (total, source) = self.sidewall_mass_total();
+        let beads = s.bead_mass.unwrap_or_else(|| match est {
+            Some(e) if e.total() > 0.0 => total * e.beads() / e.total(),
+            _ => 0.0,
+        });
+        SidewallMass {
+            wall: (total - beads).max(0.0),
+            beads,
+            ring_fraction: s
+                .ring_mass_fraction
+                .unwrap_or_else(|| est.map_or(1.0 / 3.0, |e| e.ring_share)),
+            source,
+        }
     }
 
     /// Sidewall stiffness and damping: the configured values, the rest derived from the

@@ -63,9 +63,10 @@ pub const OUTER_RADIUS_M: (f64, f64) = (0.2, 0.7);
 /// 252 mm); the paper's 0.075 m (Section 3.5).
 pub const SIDEWALL_HEIGHT_M: (f64, f64) = (0.02, 0.3);
 
-/// Mass of both sidewalls (kg): passenger car tyres weigh 6-12 kg in all, most of it in the
-/// treadband (the default 1.2 kg = a 205/55R16's 8.5 kg less its 7.35 kg ring). 0 is the
-/// massless sidewall of the paper's analytical model and is not warned about.
+/// Mass outside the treadband (kg, sidewalls + beads): passenger car tyres weigh 6-12 kg in
+/// all, most of it in the treadband (the default construction estimate: 2.68 kg beside the
+/// 7.35 kg ring, `analytical::sidewall_mass`). 0 is the massless sidewall of the paper's
+/// analytical model and is not warned about.
 pub const SIDEWALL_MASS_MAX_KG: f64 = 10.0;
 
 /// Measured rigid-belt mode frequencies (Hz): the axial, torsion and (1,0) modes of car and
@@ -257,10 +258,11 @@ pub fn check(c: &Config) -> Vec<Warning> {
         "rubber is nearly incompressible; the paper's Table 3: 0.45",
     );
 
-    if c.sidewall.mass > SIDEWALL_MASS_MAX_KG {
+    let sidewall_mass = c.sidewall_mass().total();
+    if sidewall_mass > SIDEWALL_MASS_MAX_KG {
         w.range(
             "sidewall.mass",
-            c.sidewall.mass,
+            sidewall_mass,
             "kg",
             (0.0, SIDEWALL_MASS_MAX_KG),
             "passenger car tyres weigh 6-12 kg in all, most of it in the treadband",

@@ -75,6 +75,10 @@ pub struct Tyre {
     /// Spin speed Omega (rad/s), Eq. A.4.
     #[serde(default)]
     pub rotation_speed: f64,
+    /// The weighed tyre's mass (kg), optional: the sidewall mass is then the tyre's less the
+    /// treadband ring's `rho h b 2 pi R` (`analytical::sidewall_mass::treadband_mass`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
 }
 
 /// `[treadband]`: the ring's section and isotropic material (Table 3).
@@ -104,6 +108,24 @@ pub enum SidewallPlacement {
     Edges,
     /// At every ring node by its tributary area (the analytical ring of Section 2).
     Distributed,
+    /// Over the outermost element column on each side (the shoulder, where the carcass runs
+    /// from the belt edge into the sidewall), by tributary area within that column, each side
+    /// carrying half of the ring area's total: a sidewall joined to the belt over a finite width.
+    Band,
+}
+
+/// Membrane formulation of the treadband's shell elements (`mesh.shell_formulation`); the wheel
+/// keeps MITC4+ with EAS-4, to which it is calibrated (docs/wheel.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShellFormulation {
+    /// MITC4+ assumed membrane strains with EAS-4 enhancement (Ko, Lee & Bathe 2017; Simo &
+    /// Rifai 1990): free of membrane locking on the curved ring.
+    #[default]
+    #[serde(rename = "mitc4plus-eas")]
+    Mitc4PlusEas,
+    /// The original MITC4 (Dvorkin & Bathe 1984): displacement-based membrane strains.
+    Mitc4,
 }
 
 /// `[sidewall]`: spring-dashpot constants per unit ring area. Absent values are derived from
@@ -135,15 +157,22 @@ pub struct Sidewall {
     /// Derive k_3 from the exact Eq. 20 instead of Eq. 21.
     #[serde(default)]
     pub exact_translation_equation: bool,
-    /// Total mass of both sidewalls (kg); half goes to the ring edges, half to the rim bead
-    /// seats (Section 3.3). The paper does not give it: the default is the typical mass of a
-    /// 205/55R16 tyre (8.5 kg) less the treadband ring's (rho h b 2 pi R = 7.35 kg).
-    #[serde(default = "default_sidewall_mass")]
-    pub mass: f64,
-}
-
-fn default_sidewall_mass() -> f64 {
-    1.2
+    /// Mass of the tyre outside the treadband ring (kg): both sidewall walls and both beads.
+    /// Absent: `tyre.mass` less the treadband ring's when the tyre's mass is given, else the
+    /// construction estimate of `analytical::sidewall_mass` (2.68 kg for the paper's tyre; the
+    /// paper does not give it, Section 3.3). See [`Config::sidewall_mass`](crate::config::Config::sidewall_mass).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
+    /// Mass of both beads (wire bundles + apexes, kg), part of `mass`, lumped on the rim's
+    /// bead seats where the beads sit. Absent: the construction estimate's bead share of
+    /// `mass` (0.77 of 2.68 kg for the paper's tyre).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bead_mass: Option<f64>,
+    /// Fraction (-) of the wall mass (`mass - bead_mass`) lumped on the ring edges; the rest
+    /// goes to the bead seats. Absent: the kinetic-energy-consistent share of the wall on the
+    /// Fig. 8 arc (Rayleigh's effective spring mass, about 0.35; `analytical::sidewall_mass`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ring_mass_fraction: Option<f64>,
 }
 
 impl Default for Sidewall {
@@ -157,7 +186,9 @@ impl Default for Sidewall {
             axial_damping: None,
             placement: SidewallPlacement::Edges,
             exact_translation_equation: false,
-            mass: default_sidewall_mass(),
+            mass: None,
+            bead_mass: None,
+            ring_mass_fraction: None,
         }
     }
 }
@@ -203,6 +234,9 @@ pub struct Mesh {
     /// Shell mass matrix: `"lumped"` or `"consistent"`.
     #[serde(default)]
     pub mass_matrix: MassMatrix,
+    /// Treadband shell membrane formulation: `"mitc4plus-eas"` (default) or `"mitc4"`.
+    #[serde(default)]
+    pub shell_formulation: ShellFormulation,
 }
 
 impl Default for Mesh {
@@ -211,6 +245,7 @@ impl Default for Mesh {
             circumferential_elements: 90,
             axial_elements: 12,
             mass_matrix: MassMatrix::Lumped,
+            shell_formulation: ShellFormulation::Mitc4PlusEas,
         }
     }
 }

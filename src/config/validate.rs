@@ -377,7 +377,7 @@ pub(super) fn validate(c: &Config) -> Result<(), ConfigError> {
         }
     }
 
-    non_negative("sidewall.mass", s.mass, "kg")?;
+    validate_sidewall_mass(c)?;
 
     let m = &c.measured_modes;
     for (name, f, zeta) in [
@@ -418,6 +418,67 @@ pub(super) fn validate(c: &Config) -> Result<(), ConfigError> {
 
     // consistency: the derived stiffnesses must be positive (Eqs. 19, 21, 22, 25)
     c.sidewall_parameters()?;
+    Ok(())
+}
+
+/// Agreement asked of `tyre.mass` less the treadband and `sidewall.mass` when both are given
+/// (kg): 1 g, the resolution of a tyre scale.
+const MASS_AGREEMENT_KG: f64 = 1e-3;
+
+/// `tyre.mass`, `sidewall.mass`, `sidewall.bead_mass`, `sidewall.ring_mass_fraction`.
+fn validate_sidewall_mass(c: &Config) -> Result<(), ConfigError> {
+    let s = &c.sidewall;
+    if let Some(m) = s.mass {
+        non_negative("sidewall.mass", m, "kg")?;
+    }
+    let treadband = c.treadband_mass();
+    if let Some(t) = c.tyre.mass {
+        positive("tyre.mass", t, "kg")?;
+        if t < treadband {
+            return Err(ConfigError::OutOfRange {
+                field: "tyre.mass".into(),
+                value: t,
+                allowed: format!(
+                    "at least the treadband ring's mass rho h b 2 pi R = {treadband:.3} kg (the sidewalls and beads weigh the difference); check the tyre mass or the treadband density, thickness and width"
+                ),
+            });
+        }
+        if let Some(m) = s.mass {
+            let implied = t - treadband;
+            if (implied - m).abs() > MASS_AGREEMENT_KG {
+                return Err(ConfigError::OutOfRange {
+                    field: "sidewall.mass".into(),
+                    value: m,
+                    allowed: format!(
+                        "equal to `tyre.mass` less the treadband ring ({t} - {treadband:.3} = {implied:.3} kg) when both are given; give only one of them"
+                    ),
+                });
+            }
+        }
+    }
+    let (total, source) = c.sidewall_mass_total();
+    if let Some(b) = s.bead_mass {
+        non_negative("sidewall.bead_mass", b, "kg")?;
+        if b > total + 1e-12 {
+            return Err(ConfigError::OutOfRange {
+                field: "sidewall.bead_mass".into(),
+                value: b,
+                allowed: format!(
+                    "at most the mass outside the treadband ({total:.3} kg, from {source}): the beads are part of it"
+                ),
+            });
+        }
+    }
+    if let Some(f) = s.ring_mass_fraction {
+        finite("sidewall.ring_mass_fraction", f, "-")?;
+        if !(0.0..=1.0).contains(&f) {
+            return Err(ConfigError::OutOfRange {
+                field: "sidewall.ring_mass_fraction".into(),
+                value: f,
+                allowed: "in [0, 1]: the fraction of the wall mass on the ring edges".into(),
+            });
+        }
+    }
     Ok(())
 }
 

@@ -1,14 +1,17 @@
 //! The sidewall foundation as spring–dashpot links (Section 3.3): per-unit-area constants
 //! (Table 5) turned into nodal links on the ring, to ground (rigid wheel) or to the rim's bead
-//! seat at the same angle (flexible wheel), plus the sidewall's mass split half to the ring and
-//! half to the rim.
+//! seat at the same angle (flexible wheel), plus the sidewall's mass split between the ring
+//! edges and the rim ([`crate::config::Config::sidewall_mass`]).
 //!
 //! Placement ([`SidewallPlacement`]):
 //! - `Edges` (the paper's model): the two edge node rows each carry half of the ring area's
 //!   total, `k A_ring / 2` per edge, lumped along the edge by tributary length (the row sums of
 //!   the consistent line integral of the linear edge shape functions);
 //! - `Distributed` (the analytical ring of Section 2): every node by its tributary area
-//!   (the row sums of `int N_i dA`).
+//!   (the row sums of `int N_i dA`);
+//! - `Band`: the nodes of the outermost element column on each side by their tributary area
+//!   within that column, each side scaled to half of the ring area's total (the sidewall
+//!   joined to the belt over the shoulder's width rather than along a line).
 //!
 //! Either way the total stiffness is `k A_ring` with `A_ring = 2 pi R b` (mid-surface), so the
 //! rigid-belt modes keep Eqs. 19, 21 and 22.
@@ -141,6 +144,29 @@ pub fn sidewall_links(
                 }
             }
         }
+        SidewallPlacement::Band => {
+            // the elements of the outermost column on each side: those with an edge node
+            let on_edge = |side: usize, n: usize| edges[side].contains(&n);
+            let total: f64 = tributary_areas(ring).iter().sum();
+            for side in 0..2 {
+                let mut area = vec![0.0; ring.nodes.len()];
+                for e in &ring.elements {
+                    if e.nodes.iter().any(|&n| on_edge(side, n)) {
+                        let x: Vec<Vec3> = e.nodes.iter().map(|&n| ring.nodes[n]).collect();
+                        let a = quad_area(&x);
+                        for &n in &e.nodes {
+                            area[n] += 0.25 * a;
+                        }
+                    }
+                }
+                let band: f64 = area.iter().sum();
+                for (n, &a) in area.iter().enumerate() {
+                    if a > 0.0 {
+                        shares.push((n, 0.5 * total * a / band, side));
+                    }
+                }
+            }
+        }
         SidewallPlacement::Distributed => {
             let areas = tributary_areas(ring);
             for (n, p) in ring.nodes.iter().enumerate() {
@@ -172,21 +198,21 @@ pub fn sidewall_links(
         .collect()
 }
 
-/// Nodal lumped masses (kg, translational) for the sidewall mass `total` split half to the
-/// ring edges and half to the bead seats (Section 3.3), each half spread by tributary length.
-/// Returns `(global node, mass)` pairs; with no bead seats the rim half is dropped (it sits on
-/// the rigid wheel).
+/// Nodal lumped masses (kg, translational): `on_ring` spread over the two ring edges and
+/// `on_rim` over the two bead seats, half per side, each half by tributary length (the paper
+/// splits the sidewall mass half and half, Section 3.3; the default split is
+/// [`crate::config::Config::sidewall_mass`]'s: beads on the rim, the wall by its
+/// kinetic-energy-consistent share). Returns `(global node, mass)` pairs; with no bead seats
+/// the rim part is dropped (it sits on the rigid wheel).
 pub fn sidewall_masses(
     ring: &ShellMesh,
     ring_offset: usize,
     edges: [&[usize]; 2],
     bead_seats: Option<[(&[usize], &[Vec3]); 2]>,
-    total: f64,
+    on_ring: f64,
+    on_rim: f64,
 ) -> Vec<(usize, f64)> {
     let mut out = Vec::new();
-    if total <= 0.0 {
-        return out;
-    }
     let mut spread = |nodes: &[usize], pts: &[Vec3], mass: f64, offset: usize| {
         let lengths = closed_loop_tributary_lengths(pts);
         let perimeter: f64 = lengths.iter().sum();
@@ -194,14 +220,19 @@ pub fn sidewall_masses(
             out.push((offset + n, mass * l / perimeter));
         }
     };
-    for edge in edges {
-        let pts: Vec<Vec3> = edge.iter().map(|&n| ring.nodes[n]).collect();
-        spread(edge, &pts, 0.25 * total, ring_offset);
-    }
-    if let Some(seats) = bead_seats {
-        for (nodes, coords) in seats {
-            spread(nodes, coords, 0.25 * total, 0);
+    if on_ring > 0.0 {
+        for edge in edges {
+            let pts: Vec<Vec3> = edge.iter().map(|&n| ring.nodes[n]).collect();
+            spread(edge, &pts, 0.5 * on_ring, ring_offset);
         }
+    }
+    match bead_seats {
+        Some(seats) if on_rim > 0.0 => {
+            for (nodes, coords) in seats {
+                spread(nodes, coords, 0.5 * on_rim, 0);
+            }
+        }
+        _ => {}
     }
     out
 }
@@ -248,7 +279,11 @@ mod tests {
         let (m, _) = ring();
         let area: f64 = tributary_areas(&m).iter().sum();
         let edges = [m.node_set(EDGE_Y_NEG), m.node_set(EDGE_Y_POS)];
-        for placement in [SidewallPlacement::Edges, SidewallPlacement::Distributed] {
+        for placement in [
+            SidewallPlacement::Edges,
+            SidewallPlacement::Distributed,
+            SidewallPlacement::Band,
+        ] {
             let links = sidewall_links(
                 &m,
                 0,
@@ -295,7 +330,7 @@ mod tests {
     fn sidewall_mass_is_split_half_and_half() {
         let (m, _) = ring();
         let edges = [m.node_set(EDGE_Y_NEG), m.node_set(EDGE_Y_POS)];
-        let ring_only = sidewall_masses(&m, 0, edges, None, 2.0);
+        let ring_only = sidewall_masses(&m, 0, edges, None, 1.0, 1.0);
         let sum: f64 = ring_only.iter().map(|x| x.1).sum();
         assert!((sum - 1.0).abs() < 1e-12);
         let seat_nodes: Vec<usize> = (500..520).collect();
@@ -307,7 +342,8 @@ mod tests {
             0,
             edges,
             Some([(&seat_nodes, &seat_coords), (&seat_nodes, &seat_coords)]),
-            2.0,
+            1.0,
+            1.0,
         );
         let sum: f64 = both.iter().map(|x| x.1).sum();
         assert!((sum - 2.0).abs() < 1e-12);

@@ -132,7 +132,15 @@ impl StructuralModel {
         }
         let dofmap = DofMap::new(n_ring + n_wheel, 0, clamped);
         let options = shell_options();
-        let ring_assembly = ShellAssembly::new(&ring, &options, &dofmap, 0)?;
+        let ring_options = match config.mesh.shell_formulation {
+            crate::config::ShellFormulation::Mitc4PlusEas => options,
+            crate::config::ShellFormulation::Mitc4 => ShellOptions {
+                membrane: crate::element::shell::MembraneFormulation::Standard,
+                membrane_enhancement: crate::element::shell::MembraneEnhancement::None,
+                ..options
+            },
+        };
+        let ring_assembly = ShellAssembly::new(&ring, &ring_options, &dofmap, 0)?;
         let surface = match config.prestress.pressure_surface {
             ConfigSurface::Inner => PressureSurface::Inner,
             ConfigSurface::Mid => PressureSurface::Mid,
@@ -216,8 +224,15 @@ impl StructuralModel {
         let seat_refs = seats
             .as_ref()
             .map(|[neg, pos]| [(&neg.0[..], &neg.1[..]), (&pos.0[..], &pos.1[..])]);
-        let lumped_masses =
-            sidewall::sidewall_masses(ring_mesh_ref, 0, edges, seat_refs, config.sidewall.mass);
+        let sidewall_mass = config.sidewall_mass();
+        let lumped_masses = sidewall::sidewall_masses(
+            ring_mesh_ref,
+            0,
+            edges,
+            seat_refs,
+            sidewall_mass.on_ring(),
+            sidewall_mass.on_rim(),
+        );
 
         // axial edge tension N_yy (Eq. 28), dead load pulling each edge outwards along y
         let mut edge_loads = vec![0.0; dofmap.n_free()];
