@@ -46,5 +46,24 @@ for c in "${cases[@]}"; do
   end=$(date +%s.%N)
   printf '%-20s %6.1f s  %s\n' "$name" "$(echo "$end - $start" | bc)" "$sets"
 done
+# where the k_3 update comes from: the (1,0) mode with the analytical (Table 5) stiffness,
+# step by step from the analytical ring of Eq. 21 to the full model
+steps=(
+  "ring-distributed-massless|ring-only|sidewall.placement=distributed sidewall.mass=0"
+  "ring-edges-massless|ring-only|sidewall.mass=0"
+  "ring-edges-paper-mass|ring-only|sidewall.mass=1.2 sidewall.bead_mass=0 sidewall.ring_mass_fraction=0.5"
+  "ring-edges-default-mass|ring-only|"
+  "rigid-wheel-default-mass|rigid-wheel|"
+  "no-cavity-default-mass|no-cavity|"
+  "full-default-mass|full|"
+)
+for c in "${steps[@]}"; do
+  IFS='|' read -r name variant sets <<< "$c"
+  args=()
+  for s in $sets; do args+=(--set "$s"); done
+  "$bin" modes --quiet --variant "$variant" "${args[@]}" --count 12 \
+    --json "$out/step-$name.modes.json" > "$out/step-$name.modes.txt"
+  echo "step $name ($variant) $sets"
+done
 python3 "$here/scripts/sidewall_study_tables.py" "$out" > "$out/tables.md"
 echo "tables: $out/tables.md"

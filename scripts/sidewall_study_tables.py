@@ -27,9 +27,6 @@ FMAX = 300.0
 def load(out, name):
     cal = json.loads((out / f"{name}.calibrate.json").read_text())
     modes = json.loads((out / f"{name}.modes.json").read_text())
-    masses = {}
-    for line in (out / f"{name}.calibrated.toml").read_text().splitlines():
-        pass
     return cal, modes
 
 
@@ -64,6 +61,26 @@ def main():
                 match = [m for m in data[n][1]["modes"] if key(m) == key(r)]
                 cells.append(f"{match[0]['damped_frequency_hz']:.1f}" if match else "–")
             print(f"| {r['label']} ({r['family']}) | " + " | ".join(cells) + " |")
+        print()
+    steps = sorted(out.glob("step-*.modes.json"))
+    if steps:
+        print("### The (1,0) mode with the analytical stiffness (Table 5 values from Eqs. 19, 21, 22, 25)\n")
+        print("| step | variant | (1,0) Hz | axial Hz | torsion Hz |")
+        print("|---|---|---:|---:|---:|")
+        order = ["ring-distributed-massless", "ring-edges-massless", "ring-edges-paper-mass",
+                 "ring-edges-default-mass", "rigid-wheel-default-mass", "no-cavity-default-mass",
+                 "full-default-mass"]
+        for name in order:
+            p = out / f"step-{name}.modes.json"
+            if not p.exists():
+                continue
+            d = json.loads(p.read_text())
+
+            def f(label, family):
+                m = [x for x in d["modes"] if x["label"] == label and x["family"] == family]
+                return f"{m[0]['frequency_hz']:.2f}" if m else "–"
+
+            print(f"| `{name}` | {d['variant']} | {f('(1,0)', 'radial')} | {f('axial', 'lateral')} | {f('torsion', 'torsion')} |")
         print()
 
 

@@ -78,6 +78,8 @@ fn bad_config_values_exit_with_2_and_write_nothing() {
         "treadband.colour=3",
         "measured_modes.torsion_damping_ratio=1.2",
         "measured_modes.translation_frequency=30",
+        "tyre.mass=5",
+        "sidewall.bead_mass=-1",
     ] {
         let out = tyrering()
             .args(["params", "--set", set, "--json"])

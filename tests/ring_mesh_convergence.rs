@@ -1,5 +1,6 @@
 //! Mesh convergence of the default ring-only model (edge springs, nu = 0.45, N_yy from Eq. 28,
-//! pressure on the inner surface, nonlinear prestate, sidewall mass, lumped shell mass) on the
+//! pressure on the inner surface, nonlinear prestate, 0.6 kg of sidewall mass on the ring edges
+//! (`PINNED_SIDEWALL_MASS`), lumped shell mass) on the
 //! meshes 45 x 6, 90 x 12 (the paper's, Section 3.2) and 180 x 24.
 //!
 //! Source: Richardson extrapolation and the observed order of convergence (Roache, "Verification
@@ -65,10 +66,19 @@ const PINNED: [(&str, f64); 21] = [
     ("(8,0) radial #1", 333.448470),
 ];
 
+/// The sidewall mass the pins were made with: the paper's split of 1.2 kg, half (0.6 kg) on the
+/// ring edges (before the construction estimate became the default, docs/sidewall.md).
+const PINNED_SIDEWALL_MASS: [&str; 3] = [
+    "sidewall.mass=1.2",
+    "sidewall.bead_mass=0",
+    "sidewall.ring_mass_fraction=0.5",
+];
+
 fn run(nc: usize, na: usize) -> RingRun {
     let c = format!("mesh.circumferential_elements={nc}");
     let a = format!("mesh.axial_elements={na}");
-    RingRun::new(&[&c, &a], 40)
+    let [m, b, f] = PINNED_SIDEWALL_MASS;
+    RingRun::new(&[&c, &a, m, b, f], 40)
 }
 
 fn keyed(run: &RingRun) -> HashMap<String, f64> {

@@ -12,13 +12,16 @@
 
 use std::f64::consts::{PI, TAU};
 
-use tyrering::model::Variant;
 use tyrering::config::{Config, ConfigError};
 use tyrering::mesh::cavity::{from_config, section_mesh};
 use tyrering::model::structural::StructuralModel;
+use tyrering::model::Variant;
 
 fn load(sets: &[&str]) -> Result<Config, ConfigError> {
-    Config::load(None, &sets.iter().map(|s| s.to_string()).collect::<Vec<_>>())
+    Config::load(
+        None,
+        &sets.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
+    )
 }
 
 /// Length, surface area and kinetic-energy ring share of a polyline `(y, r)` from bead to ring.
@@ -43,7 +46,9 @@ fn polyline_properties(p: &[[f64; 2]]) -> (f64, f64, f64) {
 #[test]
 fn fig8_arc_matches_the_cavity_meshers_arc() {
     let c = Config::paper_default();
-    let arcs = c.sidewall_arcs().expect("the paper's tyre has a sidewall arc");
+    let arcs = c
+        .sidewall_arcs()
+        .expect("the paper's tyre has a sidewall arc");
     let (section, _) = from_config(&c);
     let n = 2000;
     let mesh = section_mesh(&section, 12, n).unwrap();

@@ -161,15 +161,14 @@ impl SidewallArc {
     pub fn surface_area(&self) -> f64 {
         let rs = self.radius;
         TAU * rs
-            * (self.centre_radius * self.angle()
-                - rs * (self.phi_ring.cos() - self.phi_bead.cos()))
+            * (self.centre_radius * self.angle() - rs * (self.phi_ring.cos() - self.phi_bead.cos()))
     }
 
     /// Kinetic-energy-consistent share of a uniform-gauge wall's mass at the ring edge,
-    /// `int r(s) (s/L)^2 ds / int r(s) ds` (module docs), by 64-point composite Simpson
-    /// quadrature in the arc angle (the integrand is smooth: error ~1e-10).
+    /// `int r(s) (s/L)^2 ds / int r(s) ds` (module docs), by composite Simpson quadrature over
+    /// 512 intervals of the arc angle (error below 1e-12 on the half circle of the tests).
     pub fn ring_share(&self) -> f64 {
-        let n = 64;
+        let n = 512;
         let (mut num, mut den) = (0.0, 0.0);
         for k in 0..=n {
             let t = k as f64 / n as f64;
