@@ -43,8 +43,8 @@ const SETTINGS: [(&str, &str, &str); 5] = [
         "prestress.axial_edge_tension=0",
     ),
     (
-        "sidewall mass 1.2 kg",
-        "sidewall.mass=1.2",
+        "sidewall mass 2.665 kg (0.70 kg on the ring edges)",
+        "sidewall.mass=2.665",
         "sidewall.mass=0",
     ),
 ];

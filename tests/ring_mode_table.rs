@@ -1,4 +1,4 @@
-//! The mode table of the default ring-only model (`tyrering modes --variant ring-only`, 80
+//! The mode table of the ring-only model (`tyrering modes --variant ring-only`, 80
 //! modes: the paper's Section 4.1 computes "the first 80 undamped eigenvalues"): complete and
 //! well identified by the (n, a) convention of Section 2.3 (Wheeler et al.) and the rigid-belt
 //! labels of Section 2.4.
@@ -23,7 +23,17 @@ use tyrering::post::identify::ModeFamily;
 
 #[test]
 fn default_ring_only_table_is_complete_and_well_identified() {
-    let config = Config::paper_default();
+    // the paper's split of 1.2 kg (0.6 kg on the ring edges): with the construction estimate
+    // (0.70 kg) the upper (1,1) branch (radial, 303.2 Hz here) falls to 298.7 Hz, inside the
+    // 300 Hz set this test enumerates (docs/sidewall.md)
+    let o: Vec<String> = [
+        "sidewall.mass=1.2",
+        "sidewall.bead_mass=0",
+        "sidewall.ring_mass_fraction=0.5",
+    ]
+    .map(String::from)
+    .to_vec();
+    let config = Config::load(None, &o).expect("valid overrides");
     let count = 80;
     let report = modes_report(&config, Variant::RingOnly, count, false).expect("modes");
     eprintln!("{}", report.table().to_text());
