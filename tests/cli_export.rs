@@ -8,7 +8,7 @@
 //! - `K_antisymmetric.mtx` is antisymmetric, `K.mtx` symmetric.
 //! - `M.mtx`: the total translational mass along x is that of the faceted ring band,
 //!   `rho h b * n 2 R sin(pi / n)` (the lumped shell mass is `rho h A` per flat element),
-//!   plus the half of the sidewall mass lumped on the ring edges (Section 3.3).
+//!   plus the part of the sidewall mass lumped on the ring edges (`Config::sidewall_mass`).
 //! - `dofs.csv` / `nodes.csv` describe every equation; the flexible-wheel variants have the
 //!   wheel's nodes without its clamped ones; `full` says that the cavity is not included.
 //! - Errors (DIR an existing file, a missing parent) exit with 2 and leave nothing behind;
@@ -119,7 +119,14 @@ fn exported_pencil_reproduces_the_symmetric_modes_of_tyrering_modes() {
         .sum();
     let (rho, h, b, r, nc) = (1452.0, 0.0141, 0.185, 0.316 - 0.0141 / 2.0, 90.0);
     let band = rho * h * b * nc * 2.0 * r * (PI / nc).sin();
-    let expected = band + 0.5 * 1.2;
+    // + the sidewall mass lumped on the ring edges: the walls' kinetic-energy share of the
+    // construction estimate (0.367 x 1.906 = 0.699 kg; checked against the cited figures in
+    // tests/sidewall_mass.rs)
+    let on_ring = tyrering::config::Config::paper_default()
+        .sidewall_mass()
+        .on_ring();
+    assert!((on_ring - 0.699).abs() < 1e-3, "{on_ring}");
+    let expected = band + on_ring;
     assert!(
         (total / expected - 1.0).abs() < 1e-10,
         "{total} vs {expected}"
