@@ -298,8 +298,10 @@ fn pictures_one_sheet_per_distinct_mode_and_an_overview() {
     };
     let files = write_pictures(set, &dir, &opts).unwrap();
     let distinct = set.distinct(&set.below(200.0));
-    // axial, (1,1), torsion, (1,0), (2,0), (2,1), (3,0), (4,0), (3,1), (5,0) below 200 Hz
-    assert_eq!(distinct.len(), 10);
+    // axial, (1,1), torsion, (1,0), (2,0), (2,1), (3,0), (4,0), (3,1), (5,0), (4,1) below
+    // 200 Hz (the (4,1) at 198.8 Hz with the construction-estimate sidewall mass, 0.70 kg on
+    // the ring edges; 202.2 Hz with the earlier 0.6 kg)
+    assert_eq!(distinct.len(), 11);
     assert_eq!(files.len(), distinct.len() + 1);
     assert!(files.iter().all(|f| is_png(&f.path)));
     let e = write_pictures(
