@@ -49,7 +49,7 @@ use crate::post::identify::ModeFamily;
 use crate::solve::eigen::{EigenParams, EigenRequest, GeneralizedEigenSolver};
 use crate::solve::factor::{FactorParams, SymmetricFactorization};
 use crate::solve::frf::{Observation, ReducedObservation, ResponseKind, SparseVector};
-use crate::solve::reduced::{real_eigen, sparse_gram, ComplexMode, ReducedModel};
+use crate::solve::reduced::{real_eigen_skipping_flutter, sparse_gram, ComplexMode, ReducedModel};
 use crate::solve::refine::{ExactPair, QuadraticEigenproblem, RefineParams};
 
 /// What to build.
@@ -932,17 +932,20 @@ impl TyreSystem {
     pub fn undamped_modes(&self) -> Result<Vec<CoupledMode>> {
         use rayon::prelude::*;
         // (frequency, block, pair, reduced shape) of every block's modes
-        let per_block: Vec<Result<Vec<BlockMode>>> = self
+        // each block's modes and the flutter pairs its reduced problem has
+        type BlockResult = Result<(Vec<BlockMode>, Vec<faer::c64>)>;
+        let per_block: Vec<BlockResult> = self
             .blocks
             .par_iter()
             .enumerate()
             .map(|(bi, b)| {
                 let r = &b.reduced;
                 if r.size() == 0 {
-                    return Ok(Vec::new());
+                    return Ok((Vec::new(), Vec::new()));
                 }
                 let a = r.mass.partial_piv_lu().inverse() * &r.stiffness;
-                let (values, q) = real_eigen(a.as_ref(), a.nrows())?;
+                let eig = real_eigen_skipping_flutter(a.as_ref(), a.nrows())?;
+                let (values, q) = (eig.values, eig.vectors);
                 let mut out = Vec::new();
                 for (k, &l) in values.iter().enumerate() {
                     if l <= (std::f64::consts::TAU * 0.5).powi(2) {
@@ -958,14 +961,35 @@ impl TyreSystem {
                         m.2 = Some((bi, k / 2));
                     }
                 }
-                Ok(out)
+                Ok((out, eig.flutter))
             })
             .collect();
         let mut all = Vec::new();
+        let mut flutter = Vec::new();
         for r in per_block {
-            all.extend(r?);
+            let (modes, pairs) = r?;
+            all.extend(modes);
+            flutter.extend(pairs);
         }
         all.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // A flutter pair (complex eigenvalue) of a reduced problem is refused where modes are
+        // reported, and left out of the basis' margin above them: the open band's
+        // non-conservative follower pressure can couple two modes far above the band.
+        let reported_top = all
+            .get(self.report_count.min(all.len()).saturating_sub(1))
+            .map_or(f64::INFINITY, |m| m.0);
+        if let Some(l) = flutter
+            .iter()
+            .find(|l| l.re.max(0.0).sqrt() / std::f64::consts::TAU <= reported_top)
+        {
+            return Err(Error::Solve(format!(
+                "eigenvalue {:.6e}{:+.6e}j ({:.1} Hz) is complex: two of the reported modes \
+                 flutter (non-conservative coupling)",
+                l.re,
+                l.im,
+                l.re.max(0.0).sqrt() / std::f64::consts::TAU
+            )));
+        }
         let mut keep = basis_size(self.report_count, usize::MAX).min(all.len());
         while keep < all.len()
             && keep > 0

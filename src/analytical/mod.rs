@@ -8,3 +8,4 @@ pub mod report;
 pub mod ring;
 pub mod rotating_ring;
 pub mod shell_of_revolution;
+pub mod sidewall_mass;

@@ -89,6 +89,32 @@ pub fn sparse_gram(
 /// basis of the span of those parts (SVD through the Gram matrix), which keeps the pair.
 /// An eigenvalue with a relative imaginary part above `1e-6` is an error: it means flutter.
 pub fn real_eigen(a: MatRef<'_, f64>, count: usize) -> Result<(Vec<f64>, Mat<f64>)> {
+    let eig = real_eigen_skipping_flutter(a, count)?;
+    if let Some(l) = eig.flutter.first() {
+        return Err(Error::Solve(format!(
+            "eigenvalue {:.6e}{:+.6e}j is complex: two modes flutter (non-conservative coupling)",
+            l.re, l.im
+        )));
+    }
+    Ok((eig.values, eig.vectors))
+}
+
+/// The real eigenpairs of [`real_eigen`] with the complex ones set aside instead of refused.
+#[derive(Debug, Clone)]
+pub struct RealEigenpairs {
+    /// The `count` (or fewer) real eigenvalues of smallest real part, ascending.
+    pub values: Vec<f64>,
+    /// Their real unit eigenvectors, one column each.
+    pub vectors: Mat<f64>,
+    /// The complex eigenvalues met below the last returned real one (both members of each
+    /// conjugate pair): flutter of two modes, left out of `values`.
+    pub flutter: Vec<c64>,
+}
+
+/// [`real_eigen`] that leaves complex eigenvalues (flutter pairs) out and lists them, so that the
+/// caller can refuse them only where it reports modes: a reduced problem of the open band's
+/// non-conservative follower pressure can have a flutter pair far above the band of interest.
+pub fn real_eigen_skipping_flutter(a: MatRef<'_, f64>, count: usize) -> Result<RealEigenpairs> {
     let m = a.nrows();
     let evd = a
         .eigen()
@@ -102,6 +128,7 @@ pub fn real_eigen(a: MatRef<'_, f64>, count: usize) -> Result<(Vec<f64>, Mat<f64
         .max(f64::MIN_POSITIVE);
     let mut values = Vec::new();
     let mut vectors: Vec<Vec<f64>> = Vec::new();
+    let mut flutter = Vec::new();
     let mut k = 0;
     while k < m && values.len() < count {
         let l0 = evd.S()[order[k]];
@@ -110,14 +137,13 @@ pub fn real_eigen(a: MatRef<'_, f64>, count: usize) -> Result<(Vec<f64>, Mat<f64
         while j < m && (evd.S()[order[j]] - l0).norm() <= tol {
             j += 1;
         }
-        for &idx in &order[k..j] {
-            let l = evd.S()[idx];
-            if l.im.abs() > 1e-6 * l.norm().max(1e-12 * scale) {
-                return Err(Error::Solve(format!(
-                    "eigenvalue {:.6e}{:+.6e}j is complex: two modes flutter (non-conservative coupling)",
-                    l.re, l.im
-                )));
-            }
+        let is_complex = |l: c64| l.im.abs() > 1e-6 * l.norm().max(1e-12 * scale);
+        if order[k..j].iter().any(|&idx| is_complex(evd.S()[idx])) {
+            // a conjugate pair sorts as two neighbours of equal real part (the cluster above
+            // holds both when their imaginary parts are small; otherwise they come one by one)
+            flutter.extend(order[k..j].iter().map(|&idx| evd.S()[idx]));
+            k = j;
+            continue;
         }
         let g = j - k;
         // B = [Re U_g, Im U_g]; the g dominant directions of its column space
@@ -150,7 +176,11 @@ pub fn real_eigen(a: MatRef<'_, f64>, count: usize) -> Result<(Vec<f64>, Mat<f64
             x[(i, c)] = *vi;
         }
     }
-    Ok((values, x))
+    Ok(RealEigenpairs {
+        values,
+        vectors: x,
+        flutter,
+    })
 }
 
 /// Reduced matrices of a damped second-order system.
