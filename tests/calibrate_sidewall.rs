@@ -116,18 +116,6 @@ fn calibration_of_a_coarse_full_model_converges_and_round_trips() {
     }
 }
 
-/// The sidewall mass of the perturbed-start test: the paper's split of 1.2 kg (0.6 kg on the
-/// ring edges). With the construction estimate (0.70 kg on the ring edges) the ring-only
-/// calibration stops at its second iterate: the reduced undamped problem has a flutter pair at
-/// 403.6 Hz (Im/Re 4e-3, the open band's non-conservative follower pressure), far above the
-/// three modes calibrated, and `analysis::system` refuses every complex eigenvalue of the
-/// reduced problem. Open; see docs/sidewall.md.
-const PAPER_SPLIT: [&str; 3] = [
-    "sidewall.mass=1.2",
-    "sidewall.bead_mass=0",
-    "sidewall.ring_mass_fraction=0.5",
-];
-
 /// From perturbed starts (each stiffness 30-40 % off, given explicitly in `[sidewall]`) the
 /// calibration reaches the same stiffness as from the analytical parameterization (the
 /// ring-only model with the paper's edge springs and the sidewall mass, where the analytical
@@ -139,7 +127,7 @@ fn calibration_converges_from_perturbed_starts() {
         tolerance: 1e-5,
         ..Default::default()
     };
-    let base = config(&PAPER_SPLIT);
+    let base = config(&[]);
     let from_analytical = calibrate(&base, &params).expect("calibration runs");
     assert!(from_analytical.converged);
     let sp = base.sidewall_parameters().expect("parameters");
@@ -152,7 +140,6 @@ fn calibration_converges_from_perturbed_starts() {
             ),
             format!("sidewall.radial_stiffness={}", fr * sp.radial_stiffness),
         ];
-        let o: Vec<String> = PAPER_SPLIT.iter().map(|s| s.to_string()).chain(o).collect();
         let c = Config::load(None, &o).expect("valid overrides");
         let r = calibrate(&c, &params).expect("calibration runs");
         eprintln!("{}", r.to_text());

@@ -25,7 +25,7 @@ use crate::model::structural::StructuralModel;
 use crate::post::identify::{identify_ring_mode, ModeFamily, RingModeId};
 use crate::post::identify_wheel::{base_label, RimStations};
 use crate::solve::eigen::{EigenParams, EigenRequest};
-use crate::solve::reduced::{real_eigen, sparse_gram};
+use crate::solve::reduced::{real_eigen_skipping_flutter, sparse_gram};
 
 /// Modes of the full structural model with their physical shapes.
 #[derive(Debug, Clone)]
@@ -278,7 +278,22 @@ pub fn structural_modes_of(
         let minv_k = m_r.partial_piv_lu().inverse() * &k_r;
         // every Ritz pair of the basis' lower part: the caller reports its count, the reduced
         // damped model uses them all as its structural basis
-        real_eigen(minv_k.as_ref(), n_basis)?
+        // a flutter pair of the reduced problem (the open band's follower pressure can couple
+        // two modes far above the band) keeps its real invariant subspace in the basis; the
+        // coupled problem built on it refuses the pair only where modes are reported
+        // (`TyreSystem::undamped_modes`)
+        let eig = real_eigen_skipping_flutter(minv_k.as_ref(), n_basis)?;
+        let mut columns: Vec<(f64, Vec<f64>)> = eig
+            .values
+            .iter()
+            .enumerate()
+            .map(|(c, &l)| (l, eig.vectors.col(c).iter().copied().collect()))
+            .collect();
+        columns.extend(eig.flutter_subspace);
+        columns.sort_by(|a, b| a.0.total_cmp(&b.0));
+        columns.truncate(n_basis);
+        let q = Mat::<f64>::from_fn(minv_k.nrows(), columns.len(), |i, c| columns[c].1[i]);
+        (columns.iter().map(|c| c.0).collect(), q)
     };
     let mut shapes = &basis * &q;
     let mut eigenvalues = Vec::with_capacity(values.len());

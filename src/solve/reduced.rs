@@ -109,6 +109,10 @@ pub struct RealEigenpairs {
     /// The complex eigenvalues met below the last returned real one (both members of each
     /// conjugate pair): flutter of two modes, left out of `values`.
     pub flutter: Vec<c64>,
+    /// The real invariant subspace of each flutter pair: `(Re lambda, unit vector)` for the
+    /// real and the imaginary part of its eigenvector (the second orthogonalized to the first),
+    /// so that a caller that builds a basis from the eigenvectors loses no direction.
+    pub flutter_subspace: Vec<(f64, Vec<f64>)>,
 }
 
 /// [`real_eigen`] that leaves complex eigenvalues (flutter pairs) out and lists them, so that the
@@ -129,6 +133,7 @@ pub fn real_eigen_skipping_flutter(a: MatRef<'_, f64>, count: usize) -> Result<R
     let mut values = Vec::new();
     let mut vectors: Vec<Vec<f64>> = Vec::new();
     let mut flutter = Vec::new();
+    let mut flutter_subspace = Vec::new();
     let mut k = 0;
     while k < m && values.len() < count {
         let l0 = evd.S()[order[k]];
@@ -141,7 +146,27 @@ pub fn real_eigen_skipping_flutter(a: MatRef<'_, f64>, count: usize) -> Result<R
         if order[k..j].iter().any(|&idx| is_complex(evd.S()[idx])) {
             // a conjugate pair sorts as two neighbours of equal real part (the cluster above
             // holds both when their imaginary parts are small; otherwise they come one by one)
-            flutter.extend(order[k..j].iter().map(|&idx| evd.S()[idx]));
+            for &idx in &order[k..j] {
+                let l = evd.S()[idx];
+                flutter.push(l);
+                if l.im > 0.0 {
+                    let u = evd.U().col(idx);
+                    let re: Vec<f64> = (0..m).map(|i| u[i].re).collect();
+                    let im: Vec<f64> = (0..m).map(|i| u[i].im).collect();
+                    let unit = |v: Vec<f64>| {
+                        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                        (n > 0.0).then(|| v.iter().map(|x| x / n).collect::<Vec<f64>>())
+                    };
+                    if let Some(e1) = unit(re) {
+                        let c: f64 = e1.iter().zip(&im).map(|(a, b)| a * b).sum();
+                        let rest: Vec<f64> = im.iter().zip(&e1).map(|(b, a)| b - c * a).collect();
+                        flutter_subspace.push((l.re, e1));
+                        if let Some(e2) = unit(rest) {
+                            flutter_subspace.push((l.re, e2));
+                        }
+                    }
+                }
+            }
             k = j;
             continue;
         }
@@ -180,6 +205,7 @@ pub fn real_eigen_skipping_flutter(a: MatRef<'_, f64>, count: usize) -> Result<R
         values,
         vectors: x,
         flutter,
+        flutter_subspace,
     })
 }
 
@@ -519,6 +545,44 @@ mod tests {
         // a rotation (complex pair) is an error, not a wrong answer
         let rot = Mat::<f64>::from_fn(2, 2, |i, j| [[0.0, -1.0], [1.0, 0.0]][i][j]);
         assert!(real_eigen(rot.as_ref(), 2).is_err());
+    }
+
+    /// Block diagonal `diag(1, 4, [[9, -2], [2, 9]], 16)`: eigenvalues 1, 4, 9 +- 2j, 16. The
+    /// flutter pair 9 +- 2j is set aside with its invariant subspace (the plane of the 2 x 2
+    /// block), and the real eigenvalues above it are still found.
+    #[test]
+    fn real_eigen_skipping_flutter_sets_a_complex_pair_aside_with_its_plane() {
+        let mut a = Mat::<f64>::zeros(5, 5);
+        a[(0, 0)] = 1.0;
+        a[(1, 1)] = 4.0;
+        a[(2, 2)] = 9.0;
+        a[(3, 3)] = 9.0;
+        a[(2, 3)] = -2.0;
+        a[(3, 2)] = 2.0;
+        a[(4, 4)] = 16.0;
+        let eig = real_eigen_skipping_flutter(a.as_ref(), 5).unwrap();
+        assert_eq!(eig.values.len(), 3);
+        for (l, want) in eig.values.iter().zip([1.0, 4.0, 16.0]) {
+            assert!((l - want).abs() < 1e-12, "{:?}", eig.values);
+        }
+        assert_eq!(eig.flutter.len(), 2);
+        for l in &eig.flutter {
+            assert!((l.re - 9.0).abs() < 1e-12 && (l.im.abs() - 2.0).abs() < 1e-12);
+        }
+        // two orthonormal vectors spanning the plane of coordinates 2 and 3
+        assert_eq!(eig.flutter_subspace.len(), 2);
+        let (v1, v2) = (&eig.flutter_subspace[0].1, &eig.flutter_subspace[1].1);
+        let dot: f64 = v1.iter().zip(v2).map(|(a, b)| a * b).sum();
+        assert!(dot.abs() < 1e-12);
+        for v in [v1, v2] {
+            let out_of_plane = v[0].abs() + v[1].abs() + v[4].abs();
+            assert!(out_of_plane < 1e-12, "{v:?}");
+            assert!(((v[2] * v[2] + v[3] * v[3]).sqrt() - 1.0).abs() < 1e-12);
+        }
+        // real_eigen refuses the same matrix
+        assert!(real_eigen(a.as_ref(), 5).is_err());
+        // but not when the pair lies above the eigenvalues asked for
+        assert_eq!(real_eigen(a.as_ref(), 2).unwrap().0.len(), 2);
     }
 
     #[test]
