@@ -13,6 +13,8 @@
 //!
 //! `(e_r, e_theta, e_y)` is right-handed: `e_r x e_theta = e_y`.
 
+pub mod cavity_section;
+
 /// A point or vector in the global frame (m).
 pub type Vec3 = [f64; 3];
 

@@ -173,12 +173,24 @@ impl Config {
         )
     }
 
+    /// The cavity's cross-section as configured (Section 3.4): the treadband's inner surface
+    /// `R_out - h` over its width, `cavity.rim_profile` (or the simplified 6.5Jx16 rim),
+    /// circular sidewalls to `cavity.section_width`.
+    pub fn cavity_cross_section(&self) -> crate::geometry::cavity_section::CavityCrossSection {
+        crate::geometry::cavity_section::CavityCrossSection::of_tyre(
+            self.tyre.outer_radius - self.treadband.thickness,
+            self.treadband.width,
+            self.cavity.rim_profile.clone(),
+            self.cavity.section_width,
+        )
+    }
+
     /// The two sidewall arcs of Fig. 8 (left, right), from the cavity cross-section: bead heel
     /// (the rim profile's end points) to the treadband edge `(b/2, R_out - h)`, bulging to
     /// `cavity.section_width / 2`. `None` when the geometry has no such arc (the cavity
     /// validation rejects it).
     pub fn sidewall_arcs(&self) -> Option<[SidewallArc; 2]> {
-        let (section, _) = crate::mesh::cavity::from_config(self);
+        let section = self.cavity_cross_section();
         let pts = &section.rim.points;
         let (first, last) = (*pts.first()?, *pts.last()?);
         let ring_r = section.tread_inner_radius;
@@ -194,7 +206,7 @@ impl Config {
     /// ([`sidewall_mass::estimate`]); `None` when the geometry has no sidewall arc.
     pub fn sidewall_mass_estimate(&self) -> Option<SidewallMassEstimate> {
         let arcs = self.sidewall_arcs()?;
-        let (section, _) = crate::mesh::cavity::from_config(self);
+        let section = self.cavity_cross_section();
         let pts = &section.rim.points;
         let bead_radius = 0.5 * (pts.first()?[1] + pts.last()?[1]);
         Some(sidewall_mass::estimate(arcs, bead_radius))

@@ -487,7 +487,7 @@ fn validate_sidewall_mass(c: &Config) -> Result<(), ConfigError> {
 
 /// `[cavity]`: gas values, counts, and the cross-section geometry (Section 3.4).
 fn validate_cavity(c: &Config) -> Result<(), ConfigError> {
-    use crate::mesh::cavity::CavityError;
+    use crate::geometry::cavity_section::{section_mesh, CavityError};
     let cv = &c.cavity;
     positive("cavity.bulk_modulus", cv.bulk_modulus, "Pa")?;
     positive("cavity.density", cv.density, "kg/m3")?;
@@ -512,22 +512,21 @@ fn validate_cavity(c: &Config) -> Result<(), ConfigError> {
         finite("cavity.rim_profile", p[0], "m")?;
         finite("cavity.rim_profile", p[1], "m")?;
     }
-    let (section, disc) = crate::mesh::cavity::from_config(c);
+    let section = c.cavity_cross_section();
     let geometry = |field: &str, value: f64, e: CavityError| ConfigError::OutOfRange {
         field: field.to_string(),
         value,
         allowed: format!("consistent with the cavity geometry: {e}"),
     };
-    crate::mesh::cavity::section_mesh(&section, disc.axial_elements, disc.radial_elements)
-        .map_err(|e| match e {
-            CavityError::SidewallCannotBulge { .. } => {
-                geometry("cavity.section_width", cv.section_width, e)
-            }
-            CavityError::TooFewAxialElements { .. } | CavityError::InvertedCell { .. } => {
-                geometry("cavity.axial_elements", cv.axial_elements as f64, e)
-            }
-            _ => geometry("cavity.rim_profile", f64::NAN, e),
-        })?;
+    section_mesh(&section, cv.axial_elements, cv.radial_elements).map_err(|e| match e {
+        CavityError::SidewallCannotBulge { .. } => {
+            geometry("cavity.section_width", cv.section_width, e)
+        }
+        CavityError::TooFewAxialElements { .. } | CavityError::InvertedCell { .. } => {
+            geometry("cavity.axial_elements", cv.axial_elements as f64, e)
+        }
+        _ => geometry("cavity.rim_profile", f64::NAN, e),
+    })?;
     Ok(())
 }
 
