@@ -1324,12 +1324,16 @@ impl TyreSystem {
         undamped: &[CoupledMode],
         complex: &[ComplexMode],
     ) -> Vec<Option<usize>> {
-        // degenerate groups (consecutive, as the modes are sorted)
+        // degenerate groups (consecutive, as the modes are sorted): the members of one double
+        // mode, same block, same label. Two modes of different orders that come within 1e-4
+        // of each other (on the 3-D path, (1,0) and (2,1) cross as k_3 is calibrated) are
+        // not one degenerate group: grouped, their damped modes could swap labels.
         let mut groups: Vec<Vec<usize>> = Vec::new();
         for (i, u) in undamped.iter().enumerate() {
             match groups.last_mut() {
                 Some(g)
                     if undamped[g[0]].block == u.block
+                        && undamped[g[0]].id.label == u.id.label
                         && (u.frequency_hz / undamped[g[0]].frequency_hz - 1.0).abs() < 1e-4 =>
                 {
                     g.push(i)
