@@ -260,6 +260,19 @@ pub fn parse_response(spec: &str) -> Result<ResponseSpec> {
         })
 }
 
+/// Parses a response kind as `tyrering frf --kind` does: `receptance`, `mobility`,
+/// `inertance` (or its synonym `accelerance`).
+pub fn parse_kind(s: &str) -> Result<ResponseKind> {
+    match s.trim() {
+        "receptance" => Ok(ResponseKind::Receptance),
+        "mobility" => Ok(ResponseKind::Mobility),
+        "inertance" | "accelerance" => Ok(ResponseKind::Inertance),
+        other => Err(Error::Input(format!(
+            "`{other}` is not a response kind; use receptance, mobility or inertance"
+        ))),
+    }
+}
+
 /// Which solver computes the FRFs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "lowercase")]

@@ -12,6 +12,8 @@ pub mod modes;
 pub mod rotation;
 pub mod sensitivity;
 pub mod study;
+pub mod study_frf;
+pub mod study_output;
 pub mod system;
 pub mod tracking;
 pub mod variants;

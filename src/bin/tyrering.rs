@@ -521,14 +521,7 @@ fn parse_sensitivity_method(s: &str) -> std::result::Result<sensitivity::MethodC
 }
 
 fn parse_kind(s: &str) -> std::result::Result<ResponseKind, String> {
-    match s {
-        "receptance" => Ok(ResponseKind::Receptance),
-        "mobility" => Ok(ResponseKind::Mobility),
-        "inertance" | "accelerance" => Ok(ResponseKind::Inertance),
-        _ => Err(format!(
-            "`{s}` is not a response kind; use receptance, mobility or inertance"
-        )),
-    }
+    frf::parse_kind(s).map_err(|e| e.to_string())
 }
 
 fn parse_method(s: &str) -> std::result::Result<frf::FrfMethod, String> {
