@@ -31,6 +31,7 @@ use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
+use super::study_frf::{self, FrfPeak, FrfPeakSpec};
 use super::system::{SolverPath, SystemOptions, TyreSystem};
 use super::tracking::{self, ModeSet};
 use crate::config::{Config, SolverChoice};
@@ -185,6 +186,8 @@ pub struct StudySpec {
     pub solver: SolverChoice,
     /// Smallest MAC with which a run's mode is taken for a nominal mode.
     pub min_mac: f64,
+    /// FRF peak levels per run (`--frf`, [`super::study_frf`]).
+    pub frf: Vec<FrfPeakSpec>,
 }
 
 impl Default for StudySpec {
@@ -199,6 +202,7 @@ impl Default for StudySpec {
             f_max_hz: 300.0,
             solver: SolverChoice::Auto,
             min_mac: 0.5,
+            frf: Vec::new(),
         }
     }
 }
@@ -485,6 +489,16 @@ pub struct RunMode {
     pub run_entry: Option<usize>,
 }
 
+/// One `--frf` spec in one run.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunFrf {
+    /// The peak; `None` when the FRF failed.
+    pub peak: Option<FrfPeak>,
+    /// Why it failed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+}
+
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -509,6 +523,8 @@ pub struct RunResult {
     pub message: Option<String>,
     /// The nominal modes, in the nominal table's order.
     pub modes: Vec<RunMode>,
+    /// The FRF peaks, one per `--frf` spec (empty when the modes failed).
+    pub frf: Vec<RunFrf>,
     /// Nominal modes not found in this run.
     pub untracked: usize,
     /// Wall-clock seconds of the run.
@@ -526,6 +542,8 @@ pub struct SweepResult {
     pub nominal: Vec<NominalMode>,
     /// The nominal design's solver path.
     pub solver: SolverPath,
+    /// The nominal design's FRF peaks, one per `--frf` spec.
+    pub nominal_frf: Vec<FrfPeak>,
     /// Every run.
     pub runs: Vec<RunResult>,
     /// Wall-clock seconds of the whole study (the nominal analysis included).
@@ -598,6 +616,17 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
             spec.f_max_hz
         )));
     }
+    // the nominal FRFs: a point the variant does not have stops the study here, before any run
+    let nominal_frf = spec
+        .frf
+        .iter()
+        .map(|f| {
+            study_frf::frf_peak(&nominal_config, spec.variant, f).map_err(|e| match e {
+                Error::Input(m) => Error::Input(format!("--frf `{}`: {m}", f.name())),
+                other => other,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
     let bar =
         crate::progress::stage_with_length(format!("{} runs", configs.len()), configs.len() as u64);
     let silence = SilenceInner(Some(crate::progress::set_reporter(Some(Arc::new(
@@ -642,13 +671,53 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                             },
                         })
                         .collect();
+                    let frf: Vec<RunFrf> = spec
+                        .frf
+                        .iter()
+                        .map(|f| {
+                            match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                                study_frf::frf_peak(config, spec.variant, f)
+                            })) {
+                                Ok(Ok(peak)) => RunFrf {
+                                    peak: Some(peak),
+                                    message: None,
+                                },
+                                Ok(Err(e)) => RunFrf {
+                                    peak: None,
+                                    message: Some(e.to_string()),
+                                },
+                                Err(_) => RunFrf {
+                                    peak: None,
+                                    message: Some(
+                                        "the FRF panicked (an internal error; please report it)"
+                                            .into(),
+                                    ),
+                                },
+                            }
+                        })
+                        .collect();
+                    let failed_frf: Vec<String> = spec
+                        .frf
+                        .iter()
+                        .zip(&frf)
+                        .filter_map(|(f, x)| {
+                            x.message
+                                .as_ref()
+                                .map(|m| format!("FRF `{}` failed: {m}", f.name()))
+                        })
+                        .collect();
                     RunResult {
                         run: r + 1,
                         values: point.clone(),
-                        status: RunStatus::Ok,
-                        message: None,
+                        status: if failed_frf.is_empty() {
+                            RunStatus::Ok
+                        } else {
+                            RunStatus::Failed
+                        },
+                        message: (!failed_frf.is_empty()).then(|| failed_frf.join("; ")),
                         untracked: modes.iter().filter(|m| m.frequency_hz.is_none()).count(),
                         modes,
+                        frf,
                         time_s: t.elapsed().as_secs_f64(),
                     }
                 }
@@ -658,6 +727,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                     status: RunStatus::Failed,
                     message: Some(e.to_string()),
                     modes: Vec::new(),
+                    frf: Vec::new(),
                     untracked: 0,
                     time_s: t.elapsed().as_secs_f64(),
                 },
@@ -684,6 +754,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
             })
             .collect(),
         solver,
+        nominal_frf,
         spec: spec.clone(),
         runs,
         wall_s: t0.elapsed().as_secs_f64(),

@@ -50,7 +50,7 @@ pub const DEFAULT_DF_HZ: f64 = 0.5;
 /// The `frf` command's default `--modes`.
 pub const DEFAULT_MODES: usize = 80;
 
-const SPEC_HELP: &str = "use e.g. `drive=radial@0deg,response=spindle-fz,band=180:260` \
+const SPEC_HELP: &str = "use e.g. `drive=radial@90deg,response=spindle-fz,band=180:260` \
 (fields drive, response, band=LO:HI Hz; optional kind, df, modes, ref)";
 
 /// One `--frf` spec, canonical (the points as their labels, which parse back to the same

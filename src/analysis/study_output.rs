@@ -15,77 +15,32 @@ impl SweepResult {
             .count()
     }
 
-    /// The long-form table: one row per run and nominal mode (one row for a failed run).
-    pub fn table(&self) -> Table {
+    /// The columns of the long form: `run`, the keys, `label`, `family`, `n`, `a`,
+    /// `multiplicity`, `frequency_hz`, `damping_ratio` (damped), with `--frf` specs
+    /// `peak_magnitude`, `peak_level_db`, `db_reference`, then `mac`, `run_label`, `status`,
+    /// `message`.
+    pub fn columns(&self) -> Vec<String> {
         let mut header: Vec<String> = vec!["run".into()];
         header.extend(self.keys.iter().cloned());
         header.extend(
-            ["label", "family", "n", "a", "multiplicity", "frequency_hz"]
-                .iter()
-                .map(|s| s.to_string()),
+            ["label", "family", "n", "a", "multiplicity", "frequency_hz"].map(String::from),
         );
         if self.spec.damped {
             header.push("damping_ratio".into());
         }
-        header.extend(["mac", "run_label", "status", "message"].map(String::from));
-        let mut t = Table::new(header);
-        let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:?}"));
-        for r in &self.runs {
-            let head: Vec<String> = std::iter::once(r.run.to_string())
-                .chain(r.values.iter().map(|v| format!("{v:?}")))
-                .collect();
-            let status = match r.status {
-                RunStatus::Ok => "ok",
-                RunStatus::Failed => "failed",
-            };
-            if r.status == RunStatus::Failed {
-                let mut row = head.clone();
-                row.extend(std::iter::repeat_n(String::new(), 6));
-                if self.spec.damped {
-                    row.push(String::new());
-                }
-                row.extend([
-                    String::new(),
-                    String::new(),
-                    status.to_string(),
-                    r.message.clone().unwrap_or_default(),
-                ]);
-                t.push(row);
-                continue;
-            }
-            for (m, nm) in r.modes.iter().zip(&self.nominal) {
-                let mut row = head.clone();
-                row.extend([
-                    nm.label.clone(),
-                    family_name(nm.family),
-                    nm.n.to_string(),
-                    nm.a.to_string(),
-                    nm.multiplicity.to_string(),
-                    opt(m.frequency_hz),
-                ]);
-                if self.spec.damped {
-                    row.push(opt(m.damping_ratio));
-                }
-                row.extend([
-                    m.mac.map_or(String::new(), |x| format!("{x:.4}")),
-                    m.run_label.clone().unwrap_or_default(),
-                    status.to_string(),
-                    if m.frequency_hz.is_none() {
-                        "not found (no mode of its harmonic with MAC >= min_mac)".into()
-                    } else {
-                        String::new()
-                    },
-                ]);
-                t.push(row);
-            }
+        if !self.spec.frf.is_empty() {
+            header.extend(["peak_magnitude", "peak_level_db", "db_reference"].map(String::from));
         }
-        t
+        header.extend(["mac", "run_label", "status", "message"].map(String::from));
+        header
     }
 
-    /// The long form as JSON: `{ "keys", "nominal", "solver", "wall_s", "rows": [...] }`,
-    /// each row an object with the table's columns (numbers as numbers, absent values null).
-    pub fn to_json(&self) -> serde_json::Value {
-        use serde_json::{json, Map, Value};
+    /// The rows of the long form as (column, value) pairs, numbers as JSON numbers and absent
+    /// values as null: per run one row per nominal mode, then one per `--frf` spec (`label`
+    /// the spec's name, `family` `frf`, `frequency_hz` the peak's frequency); a run whose
+    /// modal analysis failed has one row, with its reason.
+    pub fn rows(&self) -> Vec<serde_json::Map<String, serde_json::Value>> {
+        use serde_json::{json, Map};
         let mut rows = Vec::new();
         for r in &self.runs {
             let mut head = Map::new();
@@ -93,11 +48,11 @@ impl SweepResult {
             for (k, v) in self.keys.iter().zip(&r.values) {
                 head.insert(k.clone(), json!(v));
             }
-            if r.status == RunStatus::Failed {
+            if r.modes.is_empty() {
                 let mut row = head.clone();
                 row.insert("status".into(), json!("failed"));
                 row.insert("message".into(), json!(r.message));
-                rows.push(Value::Object(row));
+                rows.push(row);
                 continue;
             }
             for (m, nm) in r.modes.iter().zip(&self.nominal) {
@@ -114,14 +69,87 @@ impl SweepResult {
                 row.insert("mac".into(), json!(m.mac));
                 row.insert("run_label".into(), json!(m.run_label));
                 row.insert("status".into(), json!("ok"));
-                rows.push(Value::Object(row));
+                if m.frequency_hz.is_none() {
+                    row.insert(
+                        "message".into(),
+                        json!("not found (no mode of its harmonic with MAC >= min_mac)"),
+                    );
+                }
+                rows.push(row);
+            }
+            for (f, x) in self.spec.frf.iter().zip(&r.frf) {
+                let mut row = head.clone();
+                row.insert("label".into(), json!(f.name()));
+                row.insert("family".into(), json!("frf"));
+                match &x.peak {
+                    Some(p) => {
+                        row.insert("frequency_hz".into(), json!(p.frequency_hz));
+                        row.insert("peak_magnitude".into(), json!(p.magnitude));
+                        row.insert("peak_level_db".into(), json!(p.level_db));
+                        row.insert("db_reference".into(), json!(p.reference));
+                        row.insert("status".into(), json!("ok"));
+                        if p.at_band_edge {
+                            row.insert("message".into(), json!(p.remark()));
+                        }
+                    }
+                    None => {
+                        row.insert("status".into(), json!("failed"));
+                        row.insert("message".into(), json!(x.message));
+                    }
+                }
+                rows.push(row);
             }
         }
+        rows
+    }
+
+    /// The long-form table (CSV): [`Self::columns`] and [`Self::rows`], numbers in full
+    /// precision (shortest round trip), the MAC to 4 decimals.
+    pub fn table(&self) -> Table {
+        let header = self.columns();
+        let mut t = Table::new(header.clone());
+        for row in self.rows() {
+            t.push(
+                header
+                    .iter()
+                    .map(|c| match row.get(c) {
+                        None | Some(serde_json::Value::Null) => String::new(),
+                        Some(serde_json::Value::String(s)) => s.clone(),
+                        Some(serde_json::Value::Number(x)) if c == "mac" => {
+                            format!("{:.4}", x.as_f64().unwrap_or(f64::NAN))
+                        }
+                        Some(serde_json::Value::Number(x)) => match x.as_f64() {
+                            Some(v) if x.is_f64() => format!("{v:?}"),
+                            _ => x.to_string(),
+                        },
+                        Some(other) => other.to_string(),
+                    })
+                    .collect::<Vec<_>>(),
+            );
+        }
+        t
+    }
+
+    /// The long form as JSON: `{ "keys", "spec", "solver", "nominal", "frf", "runs",
+    /// "failed", "wall_s", "rows": [...] }`, each row an object with the table's columns
+    /// (numbers as numbers; a column a row does not have is left out), `frf` the specs with
+    /// their names and the nominal design's peaks.
+    pub fn to_json(&self) -> serde_json::Value {
+        use serde_json::{json, Value};
+        let rows: Vec<Value> = self.rows().into_iter().map(Value::Object).collect();
+        let frf: Vec<Value> = self
+            .spec
+            .frf
+            .iter()
+            .zip(&self.nominal_frf)
+            .map(|(f, p)| json!({ "name": f.name(), "spec": f, "nominal": p }))
+            .collect();
         json!({
             "keys": self.keys,
             "spec": self.spec,
             "solver": self.solver,
             "nominal": self.nominal,
+            "frf": frf,
             "runs": self.runs.len(),
             "failed": self.failed(),
             "wall_s": self.wall_s,
@@ -252,6 +280,49 @@ impl SweepResult {
             ]);
         }
         s.push_str(&t.to_text());
+        if !self.spec.frf.is_empty() {
+            let mut t = Table::new([
+                "FRF peak",
+                "reference",
+                "nominal_hz",
+                "nominal_db",
+                "min_db",
+                "max_db",
+                "min_hz",
+                "max_hz",
+                "found",
+            ]);
+            for (k, (f, nominal)) in self.spec.frf.iter().zip(&self.nominal_frf).enumerate() {
+                let peaks: Vec<_> = self
+                    .runs
+                    .iter()
+                    .filter_map(|r| r.frf.get(k).and_then(|x| x.peak.as_ref()))
+                    .collect();
+                let range = |v: &dyn Fn(&crate::analysis::study_frf::FrfPeak) -> f64| {
+                    peaks
+                        .iter()
+                        .map(|p| v(p))
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                            (a.min(x), b.max(x))
+                        })
+                };
+                let (db_lo, db_hi) = range(&|p| p.level_db);
+                let (hz_lo, hz_hi) = range(&|p| p.frequency_hz);
+                t.push([
+                    f.name(),
+                    format!("dB {}", nominal.reference),
+                    format!("{:.2}", nominal.frequency_hz),
+                    format!("{:.2}", nominal.level_db),
+                    format!("{db_lo:.2}"),
+                    format!("{db_hi:.2}"),
+                    format!("{hz_lo:.2}"),
+                    format!("{hz_hi:.2}"),
+                    format!("{}/{}", peaks.len(), self.runs.len()),
+                ]);
+            }
+            s.push('\n');
+            s.push_str(&t.to_text());
+        }
         for r in self.runs.iter().filter(|r| r.status == RunStatus::Failed) {
             s.push_str(&format!(
                 "run {} failed: {}\n",

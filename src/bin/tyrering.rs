@@ -448,6 +448,12 @@ enum Command {
         /// Smallest MAC with which a run's mode is taken for a nominal mode.
         #[arg(long, default_value_t = 0.5)]
         min_mac: f64,
+        /// FRF peak level per run (repeatable): `drive=radial@0deg,response=spindle-fz,
+        /// band=180:260[,kind=inertance][,df=0.5][,modes=80][,ref=1]`, the `frf` command's
+        /// points, kind and defaults; adds one row per run and spec (the peak's frequency,
+        /// |H| and dB re `ref`; docs/studies.md).
+        #[arg(long, value_name = "SPEC")]
+        frf: Vec<String>,
         /// Write the long-form result to FILE.csv or FILE.json.
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
@@ -837,6 +843,7 @@ fn run(cli: Cli) -> Result<()> {
             count,
             f_max,
             min_mac,
+            frf: frf_specs,
             out,
             plot,
             solver,
@@ -876,6 +883,10 @@ fn run(cli: Cli) -> Result<()> {
                 f_max_hz: f_max,
                 solver: solver.solver,
                 min_mac,
+                frf: frf_specs
+                    .iter()
+                    .map(|s| tyrering::analysis::study_frf::FrfPeakSpec::parse(s))
+                    .collect::<Result<Vec<_>>>()?,
             };
             spec.check()?;
             if plot.is_some() {
