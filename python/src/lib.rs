@@ -16,7 +16,9 @@ use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple};
 
-use tyrering::analysis::{calibrate, cavity, frf, modes, visual, wheel};
+use tyrering::analysis::{
+    calibrate, cavity, frf, modes, sensitivity, study, study_frf, visual, wheel,
+};
 use tyrering::analytical::report;
 use tyrering::analytical::ring::PretensionModel;
 use tyrering::config::{Config as TyreConfig, ConfigError as TyreConfigError, SolverChoice};
@@ -100,14 +102,7 @@ fn parse_solver(s: Option<&str>) -> PyResult<SolverChoice> {
 
 /// The CLI's `--kind` parser and message.
 fn parse_kind(s: &str) -> PyResult<ResponseKind> {
-    match s {
-        "receptance" => Ok(ResponseKind::Receptance),
-        "mobility" => Ok(ResponseKind::Mobility),
-        "inertance" | "accelerance" => Ok(ResponseKind::Inertance),
-        _ => Err(InputError::new_err(format!(
-            "`{s}` is not a response kind; use receptance, mobility or inertance"
-        ))),
-    }
+    frf::parse_kind(s).map_err(py_err)
 }
 
 /// The CLI's `--pretension` parser and message.
@@ -366,6 +361,26 @@ fn with_solver(cfg: &PyConfig, solver: Option<&str>) -> PyResult<TyreConfig> {
     Ok(c)
 }
 
+/// The CLI's `--exact auto|on|off` parser and message: `None` (auto), `Some(true)`,
+/// `Some(false)`.
+fn parse_exact(s: &str) -> PyResult<Option<bool>> {
+    match s {
+        "auto" => Ok(None),
+        "on" => Ok(Some(true)),
+        "off" => Ok(Some(false)),
+        _ => Err(InputError::new_err(format!(
+            "`{s}` is not an --exact choice; use auto, on or off"
+        ))),
+    }
+}
+
+/// The config with the CLI's `--solver` and `--exact` applied.
+fn with_solver_exact(cfg: &PyConfig, solver: Option<&str>, exact: &str) -> PyResult<TyreConfig> {
+    let mut c = with_solver(cfg, solver)?;
+    c.exact_modes = parse_exact(exact)?;
+    Ok(c)
+}
+
 /// Mode shapes as raw arrays: (points f64 [N,3], node part u32 [N], part names,
 /// displacement complex128 [M,N,3], pressure complex128 [M,N] or None, labels,
 /// frequencies [M], damping ratios [M] (NaN = undamped), undamped frequencies [M],
@@ -433,7 +448,7 @@ fn shapes_raw(set: &visual::VariantModes) -> ShapesRaw {
 
 /// `tyrering modes`: returns (report JSON, calibration report JSON or None, shapes or None).
 #[pyfunction]
-#[pyo3(name = "modes", signature = (cfg, variant="full", count=80, damped=true, calibrated=false, solver=None, shapes=false))]
+#[pyo3(name = "modes", signature = (cfg, variant="full", count=80, damped=true, calibrated=false, solver=None, shapes=false, exact="auto"))]
 #[allow(clippy::too_many_arguments)]
 fn py_modes<'py>(
     py: Python<'py>,
@@ -444,9 +459,10 @@ fn py_modes<'py>(
     calibrated: bool,
     solver: Option<&str>,
     shapes: bool,
+    exact: &str,
 ) -> PyResult<(String, Option<String>, Option<Bound<'py, PyTuple>>)> {
     let variant = parse_variant(variant)?;
-    let config = with_solver(cfg, solver)?;
+    let config = with_solver_exact(cfg, solver, exact)?;
     let (report, calibration, shapes) = py
         .detach(move || -> tyrering::Result<_> {
             let mut config = config;
@@ -492,7 +508,7 @@ fn shapes_tuple(py: Python<'_>, s: ShapesRaw) -> PyResult<Bound<'_, PyTuple>> {
 
 /// `tyrering frf`: the report JSON.
 #[pyfunction]
-#[pyo3(name = "frf", signature = (cfg, drives, responses, variant="full", kind="mobility", fmin=None, fmax=300.0, df=0.5, method="subspace", modes=80, compare_variants=false, solver=None))]
+#[pyo3(name = "frf", signature = (cfg, drives, responses, variant="full", kind="mobility", fmin=None, fmax=300.0, df=0.5, method="subspace", modes=80, compare_variants=false, solver=None, exact="auto"))]
 #[allow(clippy::too_many_arguments)]
 fn py_frf(
     py: Python<'_>,
@@ -508,6 +524,7 @@ fn py_frf(
     modes: usize,
     compare_variants: bool,
     solver: Option<&str>,
+    exact: &str,
 ) -> PyResult<String> {
     let variant = parse_variant(variant)?;
     let kind = parse_kind(kind)?;
@@ -527,7 +544,7 @@ fn py_frf(
         .collect::<tyrering::Result<Vec<_>>>()
         .map_err(py_err)?;
     let frequencies = frf::frequency_grid(fmin.unwrap_or(df), fmax, df).map_err(py_err)?;
-    let config = with_solver(cfg, solver)?;
+    let config = with_solver_exact(cfg, solver, exact)?;
     let mut request = frf::FrfRequest::new(variant, drives, responses, frequencies);
     request.kind = kind;
     request.method = method;
@@ -544,15 +561,16 @@ fn py_frf(
 
 /// `tyrering calibrate`: (report JSON, the calibrated Config).
 #[pyfunction]
-#[pyo3(name = "calibrate", signature = (cfg, variant="full", solver=None))]
+#[pyo3(name = "calibrate", signature = (cfg, variant="full", solver=None, exact="auto"))]
 fn py_calibrate(
     py: Python<'_>,
     cfg: &PyConfig,
     variant: &str,
     solver: Option<&str>,
+    exact: &str,
 ) -> PyResult<(String, PyConfig)> {
     let variant = parse_variant(variant)?;
-    let config = with_solver(cfg, solver)?;
+    let config = with_solver_exact(cfg, solver, exact)?;
     let (report, calibrated) = py
         .detach(move || -> tyrering::Result<_> {
             let r = calibrate::calibrate(
@@ -620,6 +638,117 @@ fn py_cavity(py: Python<'_>, cfg: &PyConfig, count: usize) -> PyResult<String> {
     json(&r)
 }
 
+/// `tyrering sweep`: (the JSON of `--out FILE.json`, the CSV's column names). Every run's
+/// config is validated before the first run, as the CLI does; a bad key or value raises
+/// ConfigError naming the field, with the CLI's message.
+#[pyfunction]
+#[pyo3(name = "sweep", signature = (cfg, vary, samples=None, seed=1, damped=false, variant="full", count=40, f_max=300.0, min_mac=0.5, frf=Vec::new(), solver=None))]
+#[allow(clippy::too_many_arguments)]
+fn py_sweep(
+    py: Python<'_>,
+    cfg: &PyConfig,
+    vary: Vec<String>,
+    samples: Option<usize>,
+    seed: u64,
+    damped: bool,
+    variant: &str,
+    count: usize,
+    f_max: f64,
+    min_mac: f64,
+    frf: Vec<String>,
+    solver: Option<&str>,
+) -> PyResult<(String, Vec<String>)> {
+    let variant = parse_variant(variant)?;
+    let solver = parse_solver(solver)?;
+    let factors = vary
+        .iter()
+        .map(|v| study::Factor::parse(v))
+        .collect::<tyrering::Result<Vec<_>>>()
+        .map_err(py_err)?;
+    let frf = frf
+        .iter()
+        .map(|s| study_frf::FrfPeakSpec::parse(s))
+        .collect::<tyrering::Result<Vec<_>>>()
+        .map_err(py_err)?;
+    let spec = study::StudySpec {
+        factors,
+        samples,
+        seed,
+        variant,
+        damped,
+        count,
+        f_max_hz: f_max,
+        solver,
+        min_mac,
+        frf,
+    };
+    spec.check().map_err(py_err)?;
+    let base = cfg.config.clone();
+    // the runs' configs, validated as the CLI validates them (`run_configs`); a config error
+    // is raised as ConfigError with its field (the CLI's message, exit code 2 there)
+    let points = spec.design_points().map_err(py_err)?;
+    if let Err(e) = study::run_configs(&base, &spec, &points) {
+        for p in &points {
+            let o = study::run_overrides(&spec, p);
+            if let Err(Error::Config(c)) = study::config_with(&base, &o, spec.solver) {
+                return Err(config_err(&c, e.to_string()));
+            }
+        }
+        return Err(py_err(e));
+    }
+    let r = py
+        .detach(move || study::run_study(&base, &spec))
+        .map_err(py_err)?;
+    let columns = r.columns();
+    let text = serde_json::to_string(&r.to_json())
+        .map_err(|e| SolveError::new_err(format!("JSON serialization: {e}")))?;
+    Ok((text, columns))
+}
+
+/// `tyrering sensitivity`: (report JSON, the (mode, parameter) pairs of the CSV's rows in
+/// their order, 0-based).
+#[pyfunction]
+#[pyo3(name = "sensitivity", signature = (cfg, variant="full", f_max=300.0, params=None, damped=false, method="auto", step=1e-3, solver=None))]
+#[allow(clippy::too_many_arguments)]
+fn py_sensitivity(
+    py: Python<'_>,
+    cfg: &PyConfig,
+    variant: &str,
+    f_max: f64,
+    params: Option<Vec<String>>,
+    damped: bool,
+    method: &str,
+    step: f64,
+    solver: Option<&str>,
+) -> PyResult<(String, Vec<(usize, usize)>)> {
+    let variant = parse_variant(variant)?;
+    let solver = parse_solver(solver)?;
+    let method = match method {
+        "auto" => sensitivity::MethodChoice::Auto,
+        "whole" => sensitivity::MethodChoice::Whole,
+        _ => {
+            return Err(InputError::new_err(format!(
+                "`{method}` is not a method; use auto or whole"
+            )))
+        }
+    };
+    let options = sensitivity::SensitivityOptions {
+        variant,
+        f_max_hz: f_max,
+        params: params.unwrap_or_default(),
+        damped,
+        relative_step: step,
+        method,
+        solver,
+    };
+    let config = cfg.config.clone();
+    let r = py
+        .detach(move || sensitivity::sensitivity_analysis(&config, &options))
+        .map_err(py_err)?;
+    let order = r.ranked().iter().map(|&(i, j, _)| (i, j)).collect();
+    Ok((json(&r)?, order))
+}
+
 #[pymodule]
 #[pyo3(name = "_native")]
 fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -638,5 +767,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(py_params, m)?)?;
     m.add_function(wrap_pyfunction!(py_wheel, m)?)?;
     m.add_function(wrap_pyfunction!(py_cavity, m)?)?;
+    m.add_function(wrap_pyfunction!(py_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(py_sensitivity, m)?)?;
     Ok(())
 }

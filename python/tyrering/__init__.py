@@ -12,7 +12,9 @@ NumPy arrays::
     h.frequency_hz, h.values                     # complex FRFs over the frequency axis
 
 Every solve runs in the Rust library with the GIL released, so threads run analyses in
-parallel; :func:`study` runs many, locally or on a ``dask.distributed`` cluster.
+parallel; :func:`study` runs many, locally or on a ``dask.distributed`` cluster;
+:func:`sweep` and :func:`sensitivity` are the CLI's design studies (tracked modes over a grid
+or a Monte Carlo sample, FRF peak levels; normalized sensitivities of every mode).
 Errors are :class:`ConfigError` (bad config key or value, the field named),
 :class:`InputError` (bad request) and :class:`SolveError` (the computation failed), each
 carrying the message the CLI prints. See docs/python.md.
@@ -34,6 +36,7 @@ from ._native import (
     TyreringError,
 )
 from ._results import FrfResult, ModeShapes, ModesResult, Report
+from ._studies import SensitivityResult, SweepResult
 from ._study import study
 
 __version__ = _native.__version__
@@ -53,6 +56,10 @@ __all__ = [
     "wheel",
     "cavity",
     "study",
+    "sweep",
+    "sensitivity",
+    "SweepResult",
+    "SensitivityResult",
     "ModesResult",
     "ModeShapes",
     "FrfResult",
@@ -74,6 +81,7 @@ def modes(
     calibrated: bool = False,
     solver: Optional[str] = None,
     shapes: bool = False,
+    exact: str = "auto",
 ) -> ModesResult:
     """Natural frequencies and mode shapes (``tyrering modes``, Sections 3-4.1 of the paper).
 
@@ -95,6 +103,10 @@ def modes(
     shapes : bool
         Compute the mode shapes in the same solve (else :meth:`ModesResult.mode_shapes`
         computes them when first asked for).
+    exact : str
+        ``auto``, ``on`` or ``off`` (``--exact``): refine every mode of the reduced model to
+        an eigenpair of the full u-p equations (``auto``: on the cyclic path; ``on``: on the
+        3-D path too; ``off``: the reduced model's values).
 
     Returns
     -------
@@ -105,10 +117,15 @@ def modes(
     cfg = Config.default() if cfg is None else cfg
     _warn_implausible(cfg)
     report, calibration, raw = _native.modes(
-        cfg, variant, count, damped, calibrated, solver, shapes
+        cfg, variant, count, damped, calibrated, solver, shapes, exact
     )
     args = dict(
-        variant=variant, count=count, damped=damped, calibrated=calibrated, solver=solver
+        variant=variant,
+        count=count,
+        damped=damped,
+        calibrated=calibrated,
+        solver=solver,
+        exact=exact,
     )
     frozen = cfg.copy()  # mode_shapes() later must see this config, not a changed one
     return ModesResult(
@@ -132,6 +149,7 @@ def frf(
     modes: int = 80,
     compare_variants: bool = False,
     solver: Optional[str] = None,
+    exact: str = "auto",
 ) -> FrfResult:
     """Steady-state harmonic responses (``tyrering frf``, Section 4.2).
 
@@ -162,6 +180,8 @@ def frf(
         :attr:`FrfResult.variants`.
     solver : str, optional
         ``auto`` (None), ``cyclic`` or ``3d``.
+    exact : str
+        ``auto``, ``on`` or ``off`` (``--exact``; the FRFs are subspace FRFs either way).
 
     Returns
     -------
@@ -191,12 +211,16 @@ def frf(
         modes,
         compare_variants,
         solver,
+        exact,
     )
     return FrfResult(_json.loads(report))
 
 
 def calibrate(
-    cfg: Optional[Config] = None, variant: str = "full", solver: Optional[str] = None
+    cfg: Optional[Config] = None,
+    variant: str = "full",
+    solver: Optional[str] = None,
+    exact: str = "auto",
 ) -> Report:
     """Sidewall stiffness updated until the damped axial, torsion and (1,0) frequencies match
     ``[measured_modes]`` (``tyrering calibrate``, Section 4.1).
@@ -204,10 +228,11 @@ def calibrate(
     Returns the report (the ``--json`` fields: ``initial``, ``calibrated``,
     ``change_percent``, ``steps``, ``converged``, ...); its ``config`` attribute is the
     input config with the calibrated ``[sidewall]`` values (``--write-config``).
+    ``solver`` and ``exact`` are the CLI's ``--solver`` and ``--exact``.
     """
     cfg = Config.default() if cfg is None else cfg
     _warn_implausible(cfg)
-    report, calibrated = _native.calibrate(cfg, variant, solver)
+    report, calibrated = _native.calibrate(cfg, variant, solver, exact)
     r = Report(_json.loads(report), table="steps")
     r.config = calibrated
     return r
@@ -242,3 +267,140 @@ def cavity(cfg: Optional[Config] = None, count: int = 10) -> Report:
     """Modes of the air cavity with rigid walls (``tyrering cavity``, Section 3.4)."""
     cfg = Config.default() if cfg is None else cfg
     return Report(_json.loads(_native.cavity(cfg, count)), table="modes")
+
+
+def sweep(
+    cfg: Optional[Config] = None,
+    vary: Union[str, Sequence[str]] = (),
+    samples: Optional[int] = None,
+    seed: int = 1,
+    damped: bool = False,
+    frf: Union[str, Sequence[str], None] = None,
+    variant: str = "full",
+    count: int = 40,
+    f_max: float = 300.0,
+    min_mac: float = 0.5,
+    solver: Optional[str] = None,
+) -> SweepResult:
+    """A design study (``tyrering sweep``, issue 14): the modal analysis over a grid or a
+    Latin-hypercube sample of config keys, every nominal mode tracked across the runs by
+    harmonic, family and MAC, and FRF peak levels per run.
+
+    Parameters
+    ----------
+    cfg : Config, optional
+        The nominal design; default :meth:`Config.default`.
+    vary : str or list of str
+        ``--vary`` arguments: ``"KEY=START:STOP:N"`` (a full-factorial grid, the last key
+        fastest) or, with ``samples``, ``"KEY=normal(MEAN,SD)"`` / ``"KEY=uniform(A,B)"``.
+        Keys as :meth:`Config.set` takes them.
+    samples : int, optional
+        Monte Carlo: the number of Latin-hypercube samples (``--samples``).
+    seed : int
+        Seed of the sampling (``--seed``, default 1).
+    damped : bool
+        Damping ratios too (``--damped``; off by default, as in the CLI).
+    frf : str or list of str, optional
+        ``--frf`` specs: ``"drive=radial@90deg,response=spindle-fz,band=180:260"`` with the
+        optional fields ``kind``, ``df`` (0.5), ``modes`` (80), ``ref`` (1): one row per run
+        and spec with the peak's ``frequency_hz``, ``peak_magnitude`` and ``peak_level_db``
+        (dB re ``ref`` in the FRF's units).
+    variant, count, f_max, min_mac, solver
+        ``--variant`` (full), ``--count`` (40 modes per run), ``--f-max`` (300 Hz: the
+        nominal modes tracked), ``--min-mac`` (0.5), ``--solver`` (auto).
+
+    Returns
+    -------
+    SweepResult
+        Columns named as the CLI's CSV (``result.columns``), ``to_pandas()``.
+
+    Raises
+    ------
+    ConfigError
+        A run's config is invalid (unknown key, value out of range): ``field`` names the key,
+        before any run.
+    InputError
+        A bad ``vary`` or ``frf`` argument, a grid too large, a distribution without
+        ``samples``.
+    """
+    cfg = Config.default() if cfg is None else cfg
+    vary = [vary] if isinstance(vary, str) else list(vary)
+    frf = [] if frf is None else ([frf] if isinstance(frf, str) else list(frf))
+    _warn_implausible(cfg)
+    data, columns = _native.sweep(
+        cfg,
+        vary,
+        samples,
+        seed,
+        damped,
+        variant,
+        count,
+        float(f_max),
+        float(min_mac),
+        frf,
+        solver,
+    )
+    return SweepResult(_json.loads(data), columns)
+
+
+def sensitivity(
+    cfg: Optional[Config] = None,
+    params: Union[str, Sequence[str], None] = None,
+    f_max: float = 300.0,
+    damped: bool = False,
+    variant: str = "full",
+    method: str = "auto",
+    step: float = 1e-3,
+    solver: Optional[str] = None,
+) -> SensitivityResult:
+    """Normalized sensitivities ``(p/f) df/dp`` of every mode below ``f_max`` to every
+    physical parameter (``tyrering sensitivity``, issue 14).
+
+    Parameters
+    ----------
+    cfg : Config, optional
+        The nominal design; default :meth:`Config.default`.
+    params : str or list of str, optional
+        Config keys (``--params``; a comma-separated string or a list); default every
+        physical parameter the variant has.
+    f_max : float
+        Modes up to this frequency (Hz).
+    damped : bool
+        The damping ratios' sensitivities too (``--damped``).
+    variant, method, step, solver
+        ``--variant`` (full), ``--method`` (``auto``: eigenvalue derivatives, whole analyses
+        for the pressure and N_yy; ``whole``: whole analyses for every parameter),
+        ``--step`` (relative, 1e-3), ``--solver`` (auto).
+
+    Returns
+    -------
+    SensitivityResult
+        ``frequency`` (modes, parameters), ``to_pandas()`` the CSV's ranked table.
+    """
+    cfg = Config.default() if cfg is None else cfg
+    if isinstance(params, str):
+        params = [p for p in params.split(",") if p]
+    _warn_implausible(cfg)
+    try:
+        data, order = _native.sensitivity(
+            cfg,
+            variant,
+            float(f_max),
+            None if params is None else list(params),
+            damped,
+            method,
+            float(step),
+            solver,
+        )
+    except InputError as e:
+        # a key that is no parameter of the table is a ConfigError naming it, as a bad key
+        # is in Config.set (the CLI's message; exit code 2 there)
+        message = str(e)
+        if message.startswith("--params ") and (
+            "no such config key" in message or "not a physical parameter" in message
+        ):
+            err = ConfigError(message)
+            err.field = message[len("--params ") :].split(":", 1)[0]
+            raise err from None
+        raise
+    return SensitivityResult(_json.loads(data), order)

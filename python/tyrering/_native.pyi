@@ -61,6 +61,7 @@ def modes(
     calibrated: bool = False,
     solver: Optional[str] = None,
     shapes: bool = False,
+    exact: str = "auto",
 ) -> Tuple[str, Optional[str], Optional[_ShapesRaw]]: ...
 def frf(
     cfg: Config,
@@ -75,9 +76,37 @@ def frf(
     modes: int = 80,
     compare_variants: bool = False,
     solver: Optional[str] = None,
+    exact: str = "auto",
 ) -> str: ...
-def calibrate(cfg: Config, variant: str = "full", solver: Optional[str] = None) -> Tuple[str, Config]: ...
+def calibrate(
+    cfg: Config, variant: str = "full", solver: Optional[str] = None, exact: str = "auto"
+) -> Tuple[str, Config]: ...
 def ring(cfg: Config, n_max: int = 10, pretension: str = "membrane") -> str: ...
 def params(cfg: Config, exact: bool = False) -> str: ...
 def wheel(cfg: Config, count: int = 12) -> str: ...
 def cavity(cfg: Config, count: int = 10) -> str: ...
+def sweep(
+    cfg: Config,
+    vary: Sequence[str],
+    samples: Optional[int] = None,
+    seed: int = 1,
+    damped: bool = False,
+    variant: str = "full",
+    count: int = 40,
+    f_max: float = 300.0,
+    min_mac: float = 0.5,
+    frf: Sequence[str] = (),
+    solver: Optional[str] = None,
+) -> Tuple[str, List[str]]:
+    """(the JSON of `sweep --out FILE.json`, the CSV's column names)."""
+def sensitivity(
+    cfg: Config,
+    variant: str = "full",
+    f_max: float = 300.0,
+    params: Optional[Sequence[str]] = None,
+    damped: bool = False,
+    method: str = "auto",
+    step: float = 1e-3,
+    solver: Optional[str] = None,
+) -> Tuple[str, List[Tuple[int, int]]]:
+    """(report JSON, the 0-based (mode, parameter) pairs of the CSV's rows, in order)."""

@@ -286,9 +286,13 @@ pub fn peak_index(values: &[c64]) -> Option<usize> {
     best.map(|(k, _)| k)
 }
 
-/// A number as short as it reads back (`1`, `2e-5`).
+/// A number as short as it reads back: `1`, `0.001`, `2e-5`.
 fn short(v: f64) -> String {
-    format!("{v}")
+    if v == 0.0 || (1e-3..1e6).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }
 
 /// The `frf` command's FRF of `spec` on `config` and its peak in the band.
