@@ -346,3 +346,20 @@ fn bad_input_exits_2_before_any_run_and_writes_nothing() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_pinned_nominal_design_has_every_default_parameter_and_the_same_sidewall_mass() {
+    // the default config leaves the sidewall mass to the construction estimate; the pinned
+    // design states it, so `sidewall.mass` (a default parameter) can be perturbed, and
+    // the mass split (walls, beads, ring-edge share) is the unpinned design's, bit for bit
+    let config = Config::paper_default();
+    assert!(config.sidewall.mass.is_none());
+    let pinned = tyrering::analysis::sensitivity::pinned(&config).unwrap();
+    let (a, b) = (config.sidewall_mass(), pinned.sidewall_mass());
+    assert_eq!(a.wall.to_bits(), b.wall.to_bits());
+    assert_eq!(a.beads.to_bits(), b.beads.to_bits());
+    assert_eq!(a.ring_fraction.to_bits(), b.ring_fraction.to_bits());
+    let m = tyrering::analysis::sensitivity::nominal_value(&pinned, "sidewall.mass").unwrap();
+    assert_eq!(m, config.sidewall_mass_total().0);
+    assert!(m > 0.0, "{m}");
+}

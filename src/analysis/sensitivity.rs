@@ -240,6 +240,10 @@ pub struct SensitivityParameter {
     pub method: Method,
     /// Seconds spent on it.
     pub time_s: f64,
+    /// Of them, the seconds spent rebuilding the two perturbed designs: their block matrices
+    /// (meshes, cavity, prestate, harmonic assembly; eigenvalue derivatives) or their whole
+    /// analyses.
+    pub rebuild_s: f64,
 }
 
 /// `tyrering sensitivity` output.
@@ -258,6 +262,8 @@ pub struct SensitivityReport {
     pub damping: Option<Vec<Vec<Option<f64>>>>,
     /// Wall-clock seconds.
     pub timing_s: f64,
+    /// Of them, the nominal design's: its system, modes and exact eigenvectors.
+    pub nominal_s: f64,
 }
 
 /// A parameter's nominal value in a (pinned) config: the value of the TOML key.
@@ -285,6 +291,10 @@ pub fn nominal_value(config: &Config, key: &str) -> Result<f64> {
 pub fn pinned(config: &Config) -> Result<Config> {
     let s = config.sidewall_parameters()?;
     let mut c = config.clone();
+    // the mass outside the treadband at its value (given, from `tyre.mass`, or the
+    // construction estimate): `sidewall.mass` is then a key to perturb; the beads' share and
+    // the ring-edge fraction follow the same estimate as before, so the design is unchanged
+    c.sidewall.mass = Some(config.sidewall_mass_total().0);
     c.sidewall.radial_stiffness = Some(s.radial_stiffness);
     c.sidewall.tangential_stiffness = Some(s.tangential_stiffness);
     c.sidewall.axial_stiffness = Some(s.axial_stiffness);
@@ -441,8 +451,7 @@ struct EntryModes {
     complex: Vec<faer::c64>,
 }
 
-fn entry_modes(system: &TyreSystem, count: usize, damped: bool) -> Result<Vec<EntryModes>> {
-    let solved = super::modes::solve_modes(system, count, damped)?;
+fn entry_modes(system: &TyreSystem, solved: &super::modes::SolvedModes) -> Result<Vec<EntryModes>> {
     let entries = super::modes::group_modes(&solved.rows, 1e-4);
     use rayon::prelude::*;
     entries
@@ -660,12 +669,11 @@ fn transpose_b(m: &SystemMatrices, y: &Mat<f64>) -> Mat<f64> {
     out
 }
 
-/// The complex eigenvalue of `reduced` nearest `s0`.
-fn nearest_complex(reduced: &ReducedModel, s0: faer::c64) -> Result<faer::c64> {
-    let modes = reduced.complex_modes()?;
-    modes
+/// The complex eigenvalue among `eigenvalues` (of a perturbed reduced model) nearest `s0`.
+fn nearest_complex(eigenvalues: &[faer::c64], s0: faer::c64) -> Result<faer::c64> {
+    eigenvalues
         .iter()
-        .map(|m| m.eigenvalue)
+        .copied()
         .min_by(|a, b| (*a - s0).norm().total_cmp(&(*b - s0).norm()))
         .ok_or_else(|| Error::Solve("no complex mode in the perturbed reduced model".into()))
 }
@@ -754,7 +762,7 @@ pub fn sensitivity_analysis(
     }
     // the nominal design: enough modes to pass f_max
     let mut count = 40;
-    let (system, set) = loop {
+    let (system, set, solved) = loop {
         let system = TyreSystem::build(
             &base,
             variant,
@@ -764,14 +772,18 @@ pub fn sensitivity_analysis(
                 ..Default::default()
             },
         )?;
-        let set = tracking::mode_set(&system, count, options.damped)?;
+        // one solve of the nominal modes serves the tracking set and the exact vectors
+        let solved = super::modes::solve_modes(&system, count, options.damped)?;
+        let set = tracking::mode_set_of(&system, &solved);
         let top = set.entries.last().map_or(0.0, |e| e.frequency_hz);
         if top > options.f_max_hz || count >= 320 {
-            break (system, set);
+            break (system, set, solved);
         }
         count *= 2;
     };
-    let members = entry_modes(&system, count, options.damped)?;
+    let members = entry_modes(&system, &solved)?;
+    drop(solved);
+    let nominal_s = t0.elapsed().as_secs_f64();
     let keep: Vec<usize> = (0..set.entries.len())
         .filter(|&i| set.entries[i].frequency_hz <= options.f_max_hz)
         .collect();
@@ -796,7 +808,7 @@ pub fn sensitivity_analysis(
         let t = Instant::now();
         let plus = config_at(&base, d.key, value + step)?;
         let minus = config_at(&base, d.key, value - step)?;
-        let (freq, damp) = match method {
+        let ((freq, damp), rebuild_s) = match method {
             Method::Eigen => eigen_column(&nominal, &plus, &minus, *step, options.damped)?,
             Method::Whole => whole_column(&nominal, &plus, &minus, *step, count, options)?,
         };
@@ -823,6 +835,7 @@ pub fn sensitivity_analysis(
             step: *step,
             method: *method,
             time_s: t.elapsed().as_secs_f64(),
+            rebuild_s,
         });
         bar.inc(1);
     }
@@ -856,10 +869,15 @@ pub fn sensitivity_analysis(
         frequency,
         damping,
         timing_s: t0.elapsed().as_secs_f64(),
+        nominal_s,
     })
 }
 
 type Column = (Vec<Option<f64>>, Vec<Option<f64>>);
+
+/// A column and the seconds spent rebuilding the perturbed designs (their block matrices, or
+/// their whole analyses).
+type TimedColumn = (Column, f64);
 
 /// `df/dp` and `dzeta/dp` of every nominal mode by eigenvalue derivatives (module docs).
 fn eigen_column(
@@ -868,20 +886,39 @@ fn eigen_column(
     minus: &Config,
     step: f64,
     damped: bool,
-) -> Result<Column> {
+) -> Result<TimedColumn> {
+    let t_rebuild = Instant::now();
     let (mp, mm) = rayon::join(
         || block_matrices(plus, &nominal.system),
         || block_matrices(minus, &nominal.system),
     );
     let (mp, mm) = (mp?, mm?);
+    let rebuild_s = t_rebuild.elapsed().as_secs_f64();
     use rayon::prelude::*;
-    let reduced: Vec<Option<(ReducedModel, ReducedModel)>> = nominal
+    // the complex eigenvalues of the perturbed reduced models, once per block that holds a
+    // nominal mode (the modes of one block share them)
+    let used: Vec<bool> = (0..nominal.system.blocks.len())
+        .map(|b| damped && nominal.members.iter().any(|m| m.block == b))
+        .collect();
+    let complex: Vec<Option<(Vec<faer::c64>, Vec<faer::c64>)>> = nominal
         .system
         .blocks
         .par_iter()
         .zip(mp.par_iter().zip(mm.par_iter()))
-        .map(|(b, (p, m))| damped.then(|| (project_on(b, p), project_on(b, m))))
-        .collect();
+        .zip(&used)
+        .map(|((b, (p, m)), &used)| {
+            if !used {
+                return Ok(None);
+            }
+            let eigenvalues = |r: ReducedModel| -> Result<Vec<faer::c64>> {
+                Ok(r.complex_modes()?.iter().map(|m| m.eigenvalue).collect())
+            };
+            Ok(Some((
+                eigenvalues(project_on(b, p))?,
+                eigenvalues(project_on(b, m))?,
+            )))
+        })
+        .collect::<Result<_>>()?;
     let scale = 1.0 / (2.0 * step);
     let columns: Vec<Result<(Option<f64>, Option<f64>)>> = nominal
         .members
@@ -895,10 +932,10 @@ fn eigen_column(
             let dl = (0..d).map(|i| r[(i, i)]).sum::<f64>() / d as f64;
             let f = m.lambda.sqrt() / std::f64::consts::TAU;
             let df = dl / (8.0 * std::f64::consts::PI.powi(2) * f);
-            let dz = match (&reduced[m.block], m.complex.first()) {
-                (Some((rp, rm)), Some(&s0)) => {
-                    let zp = damping_ratio(nearest_complex(rp, s0)?);
-                    let zm = damping_ratio(nearest_complex(rm, s0)?);
+            let dz = match (&complex[m.block], m.complex.first()) {
+                (Some((sp, sm)), Some(&s0)) => {
+                    let zp = damping_ratio(nearest_complex(sp, s0)?);
+                    let zm = damping_ratio(nearest_complex(sm, s0)?);
                     Some((zp - zm) * scale)
                 }
                 _ => None,
@@ -913,7 +950,7 @@ fn eigen_column(
         freq.push(f);
         damp.push(z);
     }
-    Ok((freq, damp))
+    Ok(((freq, damp), rebuild_s))
 }
 
 /// `df/dp` and `dzeta/dp` of every nominal mode by central differences of whole analyses.
@@ -924,7 +961,7 @@ fn whole_column(
     step: f64,
     count: usize,
     options: &SensitivityOptions,
-) -> Result<Column> {
+) -> Result<TimedColumn> {
     let run = |c: &Config| -> Result<ModeSet> {
         let system = TyreSystem::build(
             c,
@@ -937,8 +974,10 @@ fn whole_column(
         )?;
         tracking::mode_set(&system, count, options.damped)
     };
+    let t_rebuild = Instant::now();
     let (sp, sm) = rayon::join(|| run(plus), || run(minus));
     let (sp, sm) = (sp?, sm?);
+    let rebuild_s = t_rebuild.elapsed().as_secs_f64();
     let tp = tracking::track(&nominal.set, &sp, 0.5);
     let tm = tracking::track(&nominal.set, &sm, 0.5);
     let mut freq = Vec::new();
@@ -959,7 +998,7 @@ fn whole_column(
             }
         }
     }
-    Ok((freq, damp))
+    Ok(((freq, damp), rebuild_s))
 }
 
 impl SensitivityReport {
@@ -1048,15 +1087,16 @@ impl SensitivityReport {
     /// Text for humans: the largest influences and the methods.
     pub fn to_text(&self, top: usize) -> String {
         let mut s = format!(
-            "normalized sensitivities (p/f) df/dp of {} modes of the {} model to {} parameters ({:.1} s)\n",
+            "normalized sensitivities (p/f) df/dp of {} modes of the {} model to {} parameters ({:.1} s, nominal design {:.1} s)\n",
             self.modes.len(),
             self.variant,
             self.parameters.len(),
-            self.timing_s
+            self.timing_s,
+            self.nominal_s
         );
         for p in &self.parameters {
             s.push_str(&format!(
-                "  {:<32} {:>10} = {:<12.5e} {}  step {:.3e}  {:.2} s\n",
+                "  {:<32} {:>10} = {:<12.5e} {}  step {:.3e}  {:.2} s (rebuilds {:.2} s)\n",
                 p.key,
                 p.symbol,
                 p.nominal,
@@ -1066,7 +1106,8 @@ impl SensitivityReport {
                     Method::Whole => "central differences of whole analyses",
                 },
                 p.step,
-                p.time_s
+                p.time_s,
+                p.rebuild_s
             ));
         }
         s.push('\n');

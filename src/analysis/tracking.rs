@@ -29,7 +29,7 @@
 
 use serde::Serialize;
 
-use super::modes::{group_modes, solve_modes, ModeEntry};
+use super::modes::{group_modes, solve_modes, ModeEntry, SolvedModes};
 use super::system::TyreSystem;
 use crate::error::Result;
 use crate::post::identify::ModeFamily;
@@ -74,6 +74,11 @@ pub struct Match {
 /// The lowest `count` modes of a built system, grouped, with their shapes.
 pub fn mode_set(system: &TyreSystem, count: usize, damped: bool) -> Result<ModeSet> {
     let solved = solve_modes(system, count, damped)?;
+    Ok(mode_set_of(system, &solved))
+}
+
+/// The mode set of modes already solved on `system` ([`solve_modes`]).
+pub fn mode_set_of(system: &TyreSystem, solved: &SolvedModes) -> ModeSet {
     let entries = group_modes(&solved.rows, GROUPING_TOLERANCE);
     let mut shapes = Vec::with_capacity(entries.len());
     let mut blocks = Vec::with_capacity(entries.len());
@@ -92,11 +97,11 @@ pub fn mode_set(system: &TyreSystem, count: usize, damped: bool) -> Result<ModeS
         });
         blocks.push(block);
     }
-    Ok(ModeSet {
+    ModeSet {
         entries,
         shapes,
         blocks,
-    })
+    }
 }
 
 /// The tracking vector of reduced coordinates `q` of a block (module docs).
