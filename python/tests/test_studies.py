@@ -127,7 +127,7 @@ def test_sensitivity_table_equals_the_cli_csv(cli_path, tmp_path):
     assert s.frequency.shape == (len(s.label), 2) and s.damping.shape == s.frequency.shape
     assert list(s.parameters) == params and list(s.method) == ["eigen", "eigen"]
     # an independent check: the axial mode is the rigid ring on the axial springs,
-    # f = sqrt(k_a / rho h) / 2 pi (Eq. 22), so S(axial, k_a) = 1/2
+    # f = sqrt(k_a / rho h) / 2 pi (Eq. 22), so S(axial, k_a) = 1/2 (0.49973 measured)
     axial = list(s.label).index("axial")
     assert abs(s.frequency[axial, 0] - 0.5) < 2e-3, s.frequency[axial, 0]
 
@@ -173,9 +173,10 @@ def test_exact_argument_is_the_clis_exact(cli):
     auto = tyrering.modes(cfg, variant="ring-only", count=10, damped=False, solver="cyclic")
     js = cli(*args, *coarse_args())
     assert auto.frequency_hz.tolist() == [m["frequency_hz"] for m in js["modes"]]
-    # the refinement moves the reduced model's values (it is not a no-op)
+    # the refinement moves the reduced model's values (it is not a no-op), by little: at
+    # most 3.9e-7 relative on this mesh, measured
     assert auto.frequency_hz.tolist() != off.frequency_hz.tolist()
-    np.testing.assert_allclose(auto.frequency_hz, off.frequency_hz, rtol=1e-3)
+    np.testing.assert_allclose(auto.frequency_hz, off.frequency_hz, rtol=2e-6)
     with pytest.raises(tyrering.InputError) as e:
         tyrering.modes(cfg, variant="ring-only", exact="maybe")
     assert str(e.value) == "`maybe` is not an --exact choice; use auto, on or off"
