@@ -391,13 +391,23 @@ pub fn identify_with_part_energies(
     part_energy: &[f64],
 ) -> ModeId {
     let total: f64 = part_energy.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    // the membrane sidewall (`sidewall.model = "membrane"`) counts with the ring: the tyre
+    let of = |name: &str| -> f64 {
+        model
+            .parts
+            .iter()
+            .zip(part_energy)
+            .filter(|(p, _)| p.name == name)
+            .map(|(_, e)| *e)
+            .sum()
+    };
     let shares = EnergyShares {
-        ring: part_energy[0] / total,
-        wheel: part_energy.get(1).copied().unwrap_or(0.0) / total,
+        ring: (part_energy[0] + of("sidewall")) / total,
+        wheel: of("wheel") / total,
         air: 0.0,
     };
-    if let (Some(rim), true) = (rim, shares.wheel > 0.5) {
-        let wheel = &model.parts[1];
+    let wheel_part = model.parts.iter().find(|p| p.name == "wheel");
+    if let (Some(rim), Some(wheel), true) = (rim, wheel_part, shares.wheel > 0.5) {
         let u: Vec<[f64; 3]> = (0..wheel.mesh.nodes.len())
             .map(|n| model.translation(x, wheel.offset + n))
             .collect();
@@ -422,7 +432,7 @@ pub fn identify_with_part_energies(
 
 /// The rim stations of the model's wheel, if it has one.
 pub fn rim_stations(model: &StructuralModel) -> Option<RimStations> {
-    let wheel = model.parts.get(1)?;
+    let wheel = model.parts.iter().find(|p| p.name == "wheel")?;
     let rim = wheel.mesh.node_set("rim");
     let nodes: Vec<usize> = if rim.is_empty() {
         (0..wheel.mesh.nodes.len()).collect()

@@ -9,3 +9,4 @@ pub mod ring;
 pub mod rotating_ring;
 pub mod shell_of_revolution;
 pub mod sidewall_mass;
+pub mod sidewall_membrane;

@@ -36,6 +36,8 @@ pub struct DofMap {
     equation: Vec<Option<usize>>,
     kinds: Vec<DofKind>,
     n_free: usize,
+    /// `shared[node]`: the node whose equations this node uses (shared DOFs), if any.
+    shared: Vec<Option<usize>>,
 }
 
 impl DofMap {
@@ -46,11 +48,34 @@ impl DofMap {
         pressure_nodes: usize,
         constrained: impl IntoIterator<Item = usize>,
     ) -> Self {
+        Self::with_shared_nodes(structural_nodes, pressure_nodes, constrained, &[])
+    }
+
+    /// As [`DofMap::new`], and each structural node `a` of the pairs `(a, owner)` in `shared`
+    /// uses the six equations of `owner` (shared DOFs: two parts meeting at coincident nodes,
+    /// e.g. a membrane sidewall's edge on the treadband ring's edge). A shared node gets no
+    /// equations of its own (its constraints are the owner's) and appears in no
+    /// [`DofMap::kinds`]; an owner must not itself be shared.
+    pub fn with_shared_nodes(
+        structural_nodes: usize,
+        pressure_nodes: usize,
+        constrained: impl IntoIterator<Item = usize>,
+        shared: &[(usize, usize)],
+    ) -> Self {
         let n_raw = STRUCTURAL_DOFS_PER_NODE * structural_nodes + pressure_nodes;
         let mut free = vec![true; n_raw];
         for raw in constrained {
             if raw < n_raw {
                 free[raw] = false;
+            }
+        }
+        let mut owner_of = vec![None; structural_nodes];
+        for &(a, owner) in shared {
+            if a < structural_nodes && owner < structural_nodes && a != owner {
+                owner_of[a] = Some(owner);
+                for c in 0..STRUCTURAL_DOFS_PER_NODE {
+                    free[Self::raw_structural(a, c)] = false;
+                }
             }
         }
         let mut equation = vec![None; n_raw];
@@ -63,13 +88,36 @@ impl DofMap {
                 kinds.push(Self::kind_of(structural_nodes, raw));
             }
         }
+        for (a, owner) in owner_of.iter().enumerate() {
+            if let Some(o) = owner {
+                for c in 0..STRUCTURAL_DOFS_PER_NODE {
+                    equation[Self::raw_structural(a, c)] = equation[Self::raw_structural(*o, c)];
+                }
+            }
+        }
         DofMap {
             structural_nodes,
             pressure_nodes,
             equation,
             kinds,
             n_free,
+            shared: owner_of,
         }
+    }
+
+    /// The `(node, owner)` pairs of shared DOFs ([`DofMap::with_shared_nodes`]).
+    pub fn shared_pairs(&self) -> Vec<(usize, usize)> {
+        self.shared
+            .iter()
+            .enumerate()
+            .filter_map(|(a, o)| o.map(|o| (a, o)))
+            .collect()
+    }
+
+    /// The node whose equations structural node `node` shares, if it shares any
+    /// ([`DofMap::with_shared_nodes`]).
+    pub fn shared_owner(&self, node: usize) -> Option<usize> {
+        self.shared.get(node).copied().flatten()
     }
 
     fn kind_of(structural_nodes: usize, raw: usize) -> DofKind {

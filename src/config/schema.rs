@@ -189,6 +189,91 @@ pub struct Sidewall {
     /// Fig. 8 arc (Rayleigh's effective spring mass, about 0.35; `analytical::sidewall_mass`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ring_mass_fraction: Option<f64>,
+    /// The sidewall model: `"springs"` (the paper's spring-dashpots, Section 3.3) or
+    /// `"membrane"` (inflated shells of revolution on the Fig. 8 arc, issue 12 item 3,
+    /// [`crate::mesh::sidewall`]).
+    #[serde(default)]
+    pub model: SidewallModel,
+    /// The membrane sidewall's wall (`sidewall.model = "membrane"`).
+    #[serde(default)]
+    pub membrane: MembraneSidewall,
+}
+
+/// Which sidewall model (`sidewall.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum SidewallModel {
+    /// Massless spring-dashpots on the ring edges (the paper's model, Section 3.3).
+    #[default]
+    Springs,
+    /// Each sidewall a shell of revolution from the bead seat to the ring edge on the circular
+    /// arc of Fig. 8, inflated, with its own distributed mass (`docs/sidewall.md`).
+    Membrane,
+}
+
+/// `[sidewall.membrane]`: the wall of the membrane sidewall, an orthotropic cord-rubber lamina
+/// (radial carcass cords along the meridian, rubber around the circumference). The defaults and
+/// their sources are those of [`crate::analytical::sidewall_membrane`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MembraneSidewall {
+    /// Wall thickness t (m): the mass gauge of `analytical::sidewall_mass` (5 mm).
+    #[serde(default = "default_membrane_thickness")]
+    pub thickness: f64,
+    /// Meridional (cord-direction) membrane modulus E_m (Pa), smeared over the thickness.
+    #[serde(default = "default_membrane_meridional_modulus")]
+    pub meridional_modulus: f64,
+    /// Circumferential membrane modulus E_theta (Pa): the rubber across the cords.
+    #[serde(default = "default_membrane_circumferential_modulus")]
+    pub circumferential_modulus: f64,
+    /// In-plane and transverse shear modulus G (Pa): the rubber.
+    #[serde(default = "default_membrane_shear_modulus")]
+    pub shear_modulus: f64,
+    /// Bending modulus E_b (Pa): the bending stiffness is E_b t^3 / (12 (1 - nu^2)).
+    #[serde(default = "default_membrane_bending_modulus")]
+    pub bending_modulus: f64,
+    /// Major Poisson's ratio nu_m-theta (-): circumferential contraction under meridional stress.
+    #[serde(default = "default_membrane_poisson_ratio")]
+    pub poisson_ratio: f64,
+    /// Hysteretic loss factor of the wall (-), E* = E (1 + j eta).
+    #[serde(default = "default_membrane_loss_factor")]
+    pub loss_factor: f64,
+}
+
+fn default_membrane_thickness() -> f64 {
+    crate::analytical::sidewall_membrane::THICKNESS
+}
+fn default_membrane_meridional_modulus() -> f64 {
+    crate::analytical::sidewall_membrane::MERIDIONAL_MODULUS
+}
+fn default_membrane_circumferential_modulus() -> f64 {
+    crate::analytical::sidewall_membrane::RUBBER_MODULUS
+}
+fn default_membrane_shear_modulus() -> f64 {
+    crate::analytical::sidewall_membrane::RUBBER_SHEAR_MODULUS
+}
+fn default_membrane_bending_modulus() -> f64 {
+    crate::analytical::sidewall_membrane::RUBBER_MODULUS
+}
+fn default_membrane_poisson_ratio() -> f64 {
+    crate::analytical::sidewall_membrane::POISSON_RATIO
+}
+fn default_membrane_loss_factor() -> f64 {
+    crate::analytical::sidewall_membrane::LOSS_FACTOR
+}
+
+impl Default for MembraneSidewall {
+    fn default() -> Self {
+        MembraneSidewall {
+            thickness: default_membrane_thickness(),
+            meridional_modulus: default_membrane_meridional_modulus(),
+            circumferential_modulus: default_membrane_circumferential_modulus(),
+            shear_modulus: default_membrane_shear_modulus(),
+            bending_modulus: default_membrane_bending_modulus(),
+            poisson_ratio: default_membrane_poisson_ratio(),
+            loss_factor: default_membrane_loss_factor(),
+        }
+    }
 }
 
 impl Default for Sidewall {
@@ -205,6 +290,8 @@ impl Default for Sidewall {
             mass: None,
             bead_mass: None,
             ring_mass_fraction: None,
+            model: SidewallModel::Springs,
+            membrane: MembraneSidewall::default(),
         }
     }
 }
@@ -253,6 +340,16 @@ pub struct Mesh {
     /// Treadband shell membrane formulation: `"mitc4plus-eas"` (default) or `"mitc4"`.
     #[serde(default)]
     pub shell_formulation: ShellFormulation,
+    /// Elements across each membrane sidewall's arc, bead to ring edge
+    /// (`sidewall.model = "membrane"`); around the circumference it takes the ring's division.
+    /// Default 6: the mesh-convergence study of `docs/sidewall.md` (test
+    /// `sidewall_membrane_convergence`).
+    #[serde(default = "default_sidewall_elements")]
+    pub sidewall_elements: usize,
+}
+
+fn default_sidewall_elements() -> usize {
+    6
 }
 
 impl Default for Mesh {
@@ -262,6 +359,7 @@ impl Default for Mesh {
             axial_elements: 12,
             mass_matrix: MassMatrix::Lumped,
             shell_formulation: ShellFormulation::Mitc4PlusEas,
+            sidewall_elements: default_sidewall_elements(),
         }
     }
 }

@@ -381,6 +381,51 @@ pub(super) fn validate(c: &Config) -> Result<(), ConfigError> {
     }
 
     validate_sidewall_mass(c)?;
+    let mw = &s.membrane;
+    positive("sidewall.membrane.thickness", mw.thickness, "m")?;
+    positive(
+        "sidewall.membrane.meridional_modulus",
+        mw.meridional_modulus,
+        "Pa",
+    )?;
+    positive(
+        "sidewall.membrane.circumferential_modulus",
+        mw.circumferential_modulus,
+        "Pa",
+    )?;
+    positive("sidewall.membrane.shear_modulus", mw.shear_modulus, "Pa")?;
+    positive(
+        "sidewall.membrane.bending_modulus",
+        mw.bending_modulus,
+        "Pa",
+    )?;
+    in_range(
+        "sidewall.membrane.poisson_ratio",
+        mw.poisson_ratio,
+        "-",
+        0.0,
+        0.5,
+        "in [0, 0.5): the rubber's contraction across the cords",
+    )?;
+    if mw.poisson_ratio * mw.poisson_ratio * mw.circumferential_modulus / mw.meridional_modulus
+        >= 1.0
+    {
+        return Err(ConfigError::OutOfRange {
+            field: "sidewall.membrane.poisson_ratio".into(),
+            value: mw.poisson_ratio,
+            allowed:
+                "small enough that nu^2 E_theta / E_m < 1 (a positive-definite orthotropic law)"
+                    .into(),
+        });
+    }
+    in_range(
+        "sidewall.membrane.loss_factor",
+        mw.loss_factor,
+        "-",
+        0.0,
+        2.0,
+        "in [0, 2) (sidewall rubber has about 0.1)",
+    )?;
 
     let m = &c.measured_modes;
     for (name, f, zeta) in [
@@ -410,6 +455,7 @@ pub(super) fn validate(c: &Config) -> Result<(), ConfigError> {
         4000,
     )?;
     count("mesh.axial_elements", c.mesh.axial_elements, 1, 400)?;
+    count("mesh.sidewall_elements", c.mesh.sidewall_elements, 1, 200)?;
 
     if let Some(n) = c.prestress.axial_edge_tension {
         non_negative("prestress.axial_edge_tension", n, "N/m")?;

@@ -10,6 +10,7 @@ pub mod cavity;
 pub mod gmsh;
 pub mod hex;
 pub mod ring;
+pub mod sidewall;
 pub mod wheel;
 
 pub use hex::{HexFace, HexMesh};

@@ -68,7 +68,8 @@ impl CavityModel {
         let constrained: Vec<usize> = (0..6 * ns_nodes)
             .filter(|&raw| structure.dofmap.equation(raw).is_none())
             .collect();
-        let combined = DofMap::new(ns_nodes, nf, constrained);
+        let combined =
+            DofMap::with_shared_nodes(ns_nodes, nf, constrained, &structure.dofmap.shared_pairs());
         let options = CouplingOptions::default();
         let mut wetted = vec![(
             "ring",

@@ -10,6 +10,7 @@
 
 pub mod cavity;
 pub mod matrices;
+pub mod membrane;
 pub mod prestress;
 pub mod reaction;
 pub mod rotation;

@@ -378,6 +378,10 @@ impl StructuralModel {
         }
         // -u_n x f0_n: the moment of the static loads carried along by the displacement
         for node in 0..self.dofmap.structural_nodes() {
+            if self.dofmap.shared_owner(node).is_some() {
+                // its equations are its owner's: counted there
+                continue;
+            }
             let mut f = [0.0; 3];
             let mut any = false;
             for (c, fc) in f.iter_mut().enumerate() {

@@ -145,7 +145,19 @@ fn map_nodes(nodes: &[Vec3], sectors: usize, what: &str) -> Result<NodeMap, Stri
                                 + (q[1] - p0[1]).powi(2)
                                 + (q[2] - p0[2]).powi(2))
                             .sqrt();
-                            if d <= tol && best.is_none_or(|b| d < b.1) {
+                            // coincident nodes (two parts sharing DOFs at one point): the
+                            // first master of that point not yet taken in this sector, so
+                            // the k-th coincident node maps to the k-th coincident master
+                            let taken = seen[m * sectors + s];
+                            let better = match best {
+                                None => true,
+                                Some((bm, bd)) => {
+                                    let b_taken = seen[bm * sectors + s];
+                                    (b_taken && !taken && d <= bd + tol)
+                                        || (b_taken == taken && d < bd - tol)
+                                }
+                            };
+                            if d <= tol && better {
                                 best = Some((m, d));
                             }
                         }
@@ -363,6 +375,10 @@ impl CyclicSymmetry {
         let mut master_equation = vec![[None; 6]; structural.masters.len()];
         let mut harmonic_structural = Vec::new();
         for (k, &g) in structural.masters.iter().enumerate() {
+            if dofmap.shared_owner(g).is_some() {
+                // a node sharing another's DOFs: its equations are its owner's
+                continue;
+            }
             for (c, slot) in master_equation[k].iter_mut().enumerate() {
                 if let Some(eq) = dofmap.structural(g, c) {
                     *slot = Some(harmonic_structural.len());

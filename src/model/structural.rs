@@ -133,7 +133,28 @@ impl StructuralModel {
                 "the wheel mesh has no `clamp` node set: the model would be free; define the clamped hub region".into(),
             ));
         }
-        let dofmap = DofMap::new(n_ring + n_wheel, 0, clamped);
+        // the membrane sidewall (`sidewall.model = "membrane"`): its own part after the wheel,
+        // its ring-edge nodes sharing the ring edge's DOFs, its bead nodes the wheel's bead
+        // seats' (or clamped on the rigid wheel)
+        let membrane = match config.sidewall.model {
+            crate::config::SidewallModel::Springs => None,
+            crate::config::SidewallModel::Membrane => {
+                Some(super::membrane::MembraneSidewall::build(
+                    config,
+                    &ring,
+                    wheel.as_ref().map(|w| (&w.shell, n_ring)),
+                    n_ring + n_wheel,
+                )?)
+            }
+        };
+        let n_sidewall = membrane.as_ref().map_or(0, |m| m.mesh.nodes.len());
+        let mut clamped = clamped;
+        let mut shared = Vec::new();
+        if let Some(m) = &membrane {
+            clamped.extend(m.clamped_dofs());
+            shared.extend(m.shared_nodes.iter().copied());
+        }
+        let dofmap = DofMap::with_shared_nodes(n_ring + n_wheel + n_sidewall, 0, clamped, &shared);
         let options = shell_options();
         let ring_options = match config.mesh.shell_formulation {
             crate::config::ShellFormulation::Mitc4PlusEas => options,
@@ -171,6 +192,29 @@ impl StructuralModel {
                 offset: n_ring,
                 assembly,
                 first_block: parts[0].assembly.elements().len(),
+            });
+        }
+        if let Some(m) = &membrane {
+            let assembly = ShellAssembly::with_orthotropy(
+                &m.mesh,
+                &options,
+                &dofmap,
+                n_ring + n_wheel,
+                &[Some(m.lamina)],
+            )?;
+            let first_block = parts.iter().map(|p| p.assembly.elements().len()).sum();
+            parts.push(ShellPart {
+                name: "sidewall",
+                // the inflation pressure on the walls (their normals point away from the
+                // cavity, as the ring's), Section 3.5, on their mid-surface: the membrane
+                // theory's surface (Eq. 27), and the one on which ring, walls and rim close
+                pressure_elements: (0..m.mesh.elements.len()).collect(),
+                pressure_surface: PressureSurface::Mid,
+                loss_factor: m.loss_factor,
+                mesh: m.mesh.clone(),
+                offset: n_ring + n_wheel,
+                assembly,
+                first_block,
             });
         }
         let ring_mesh_ref = &parts[0].mesh;
@@ -216,30 +260,37 @@ impl StructuralModel {
                 y_pos: (&pos.0, &pos.1),
             },
         };
-        let links = sidewall::sidewall_links(
-            ring_mesh_ref,
-            0,
-            edges,
-            config.sidewall.placement,
-            &constants,
-            &anchor,
-        );
+        // the membrane sidewall replaces the springs (no double counting)
+        let links = if membrane.is_some() {
+            Vec::new()
+        } else {
+            sidewall::sidewall_links(
+                ring_mesh_ref,
+                0,
+                edges,
+                config.sidewall.placement,
+                &constants,
+                &anchor,
+            )
+        };
         let seat_refs = seats
             .as_ref()
             .map(|[neg, pos]| [(&neg.0[..], &neg.1[..]), (&pos.0[..], &pos.1[..])]);
         let sidewall_mass = config.sidewall_mass();
-        let lumped_masses = sidewall::sidewall_masses(
-            ring_mesh_ref,
-            0,
-            edges,
-            seat_refs,
-            sidewall_mass.on_ring(),
-            sidewall_mass.on_rim(),
-        );
+        // with the membrane the walls are the sidewall part's distributed mass: only the
+        // beads are lumped, on the rim
+        let (on_ring, on_rim) = if membrane.is_some() {
+            (0.0, sidewall_mass.beads)
+        } else {
+            (sidewall_mass.on_ring(), sidewall_mass.on_rim())
+        };
+        let lumped_masses =
+            sidewall::sidewall_masses(ring_mesh_ref, 0, edges, seat_refs, on_ring, on_rim);
 
         // axial edge tension N_yy (Eq. 28), dead load pulling each edge outwards along y
         let mut edge_loads = vec![0.0; dofmap.n_free()];
-        if config.prestress.enabled {
+        // (the membrane sidewall pulls on the edges itself: no N_yy dead load then)
+        if config.prestress.enabled && membrane.is_none() {
             let nyy = config.axial_edge_tension();
             for (side, edge) in edges.iter().enumerate() {
                 let pts: Vec<_> = edge.iter().map(|&n| ring_mesh_ref.nodes[n]).collect();

@@ -84,6 +84,20 @@ impl ShellAssembly {
         Self::with_directors(mesh, &directors, options, dofmap, node_offset)
     }
 
+    /// As [`ShellAssembly::new`], the materials `k` with `orthotropy[k] = Some(law)` taking
+    /// that orthotropic membrane law ([`super::material::OrthotropicLamina`]; their bending law
+    /// stays the isotropic one of the mesh material).
+    pub fn with_orthotropy(
+        mesh: &ShellMesh,
+        options: &ShellOptions,
+        dofmap: &DofMap,
+        node_offset: usize,
+        orthotropy: &[Option<super::OrthotropicLamina>],
+    ) -> Result<Self, ShellError> {
+        let directors = shell_directors(mesh, DEFAULT_FOLD_ANGLE_DEG)?;
+        Self::build(mesh, &directors, options, dofmap, node_offset, orthotropy)
+    }
+
     /// As [`ShellAssembly::new`] with given directors.
     pub fn with_directors(
         mesh: &ShellMesh,
@@ -91,6 +105,17 @@ impl ShellAssembly {
         options: &ShellOptions,
         dofmap: &DofMap,
         node_offset: usize,
+    ) -> Result<Self, ShellError> {
+        Self::build(mesh, directors, options, dofmap, node_offset, &[])
+    }
+
+    fn build(
+        mesh: &ShellMesh,
+        directors: &ShellDirectors,
+        options: &ShellOptions,
+        dofmap: &DofMap,
+        node_offset: usize,
+        orthotropy: &[Option<super::OrthotropicLamina>],
     ) -> Result<Self, ShellError> {
         if directors.per_element.len() != mesh.elements.len() {
             return Err(ShellError::Options(format!(
@@ -103,7 +128,19 @@ impl ShellAssembly {
             .materials
             .iter()
             .enumerate()
-            .map(|(i, m)| PlaneStressMaterial::new(m, options.shear_correction, i))
+            .map(|(i, m)| {
+                let law = PlaneStressMaterial::new(m, options.shear_correction, i)?;
+                match orthotropy.get(i).copied().flatten() {
+                    Some(o) => law.with_orthotropy(o).map_err(|e| match e {
+                        ShellError::Material { reason, .. } => ShellError::Material {
+                            material: i,
+                            reason,
+                        },
+                        other => other,
+                    }),
+                    None => Ok(law),
+                }
+            })
             .collect::<Result<Vec<_>, _>>()?;
         let nn = mesh.nodes.len();
         if node_offset + nn > dofmap.structural_nodes() {

@@ -28,6 +28,55 @@ pub struct PlaneStressMaterial {
     pub density: f64,
     /// Transverse shear correction factor.
     pub shear_correction: f64,
+    /// An orthotropic membrane and transverse shear law replacing the isotropic one (the
+    /// bending law stays isotropic with E, nu): the cord-rubber wall of the membrane sidewall.
+    pub orthotropy: Option<OrthotropicLamina>,
+}
+
+/// An orthotropic plane-stress lamina in the element's lamina frame (`1` along the element's
+/// first covariant base vector `A_r`, `2 = e3 x e1`), for the membrane and transverse shear
+/// strains (Jones, *Mechanics of Composite Materials*, 2nd ed. 1999, Sec. 2.6, the reduced
+/// stiffnesses `Q_ij`):
+///
+/// ```text
+///   Q11 = E1 / (1 - nu12 nu21),  Q22 = E2 / (1 - nu12 nu21),  Q12 = nu21 E1 / (1 - nu12 nu21),
+///   Q66 = G12,  nu12 = nu21 E1 / E2   (reciprocity),  transverse shear k G12 in both planes
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrthotropicLamina {
+    /// E1 (Pa), along the lamina's 1 axis.
+    pub modulus_1: f64,
+    /// E2 (Pa), along the 2 axis.
+    pub modulus_2: f64,
+    /// G12 (Pa), also the transverse shear modulus.
+    pub shear_modulus: f64,
+    /// nu21 (-): the contraction along 1 under a stress along 2.
+    pub poisson_21: f64,
+}
+
+impl OrthotropicLamina {
+    /// Checks the law: positive moduli and a positive-definite `Q` (`nu12 nu21 < 1`).
+    pub fn check(&self) -> Result<(), String> {
+        for (name, v) in [
+            ("E1", self.modulus_1),
+            ("E2", self.modulus_2),
+            ("G12", self.shear_modulus),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("orthotropic {name} = {v} Pa must be positive"));
+            }
+        }
+        let nu12 = self.poisson_21 * self.modulus_1 / self.modulus_2;
+        if !(self.poisson_21.is_finite() && self.poisson_21 >= 0.0 && nu12 * self.poisson_21 < 1.0)
+        {
+            return Err(format!(
+                "orthotropic nu21 = {} gives nu12 nu21 = {} (must lie in [0, 1))",
+                self.poisson_21,
+                nu12 * self.poisson_21
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl PlaneStressMaterial {
@@ -62,20 +111,59 @@ impl PlaneStressMaterial {
             poisson_ratio: m.poisson_ratio,
             density: m.density,
             shear_correction,
+            orthotropy: None,
         })
     }
 
-    /// Shear modulus G = E / (2 (1 + nu)).
+    /// With the orthotropic membrane and transverse shear law `o` (checked).
+    pub fn with_orthotropy(mut self, o: OrthotropicLamina) -> Result<Self, ShellError> {
+        o.check().map_err(|reason| ShellError::Material {
+            material: 0,
+            reason,
+        })?;
+        self.orthotropy = Some(o);
+        Ok(self)
+    }
+
+    /// In-plane shear modulus: G12 of the orthotropic law, else G = E / (2 (1 + nu)).
     pub fn shear_modulus(&self) -> f64 {
+        match self.orthotropy {
+            Some(o) => o.shear_modulus,
+            None => self.isotropic_shear_modulus(),
+        }
+    }
+
+    fn isotropic_shear_modulus(&self) -> f64 {
         0.5 * self.youngs_modulus / (1.0 + self.poisson_ratio)
     }
 
-    /// The 5 x 5 plane-stress matrix `C` in the lamina frame.
+    /// The 5 x 5 plane-stress matrix `C` of the membrane and transverse shear strains in the
+    /// lamina frame: the orthotropic law when there is one, else the isotropic.
     pub fn lamina_matrix(&self) -> Matrix5 {
+        let Some(o) = self.orthotropy else {
+            return self.bending_lamina_matrix();
+        };
+        let nu21 = o.poisson_21;
+        let nu12 = nu21 * o.modulus_1 / o.modulus_2;
+        let d = 1.0 - nu12 * nu21;
+        let mut c = Matrix5::zeros();
+        c[(0, 0)] = o.modulus_1 / d;
+        c[(1, 1)] = o.modulus_2 / d;
+        c[(0, 1)] = nu21 * o.modulus_1 / d;
+        c[(1, 0)] = c[(0, 1)];
+        c[(2, 2)] = o.shear_modulus;
+        c[(3, 3)] = self.shear_correction * o.shear_modulus;
+        c[(4, 4)] = self.shear_correction * o.shear_modulus;
+        c
+    }
+
+    /// The isotropic 5 x 5 plane-stress matrix of E, nu (module docs): the bending law (its
+    /// upper 3 x 3 block), and the whole law of an isotropic material.
+    pub fn bending_lamina_matrix(&self) -> Matrix5 {
         let e = self.youngs_modulus;
         let nu = self.poisson_ratio;
         let f = e / (1.0 - nu * nu);
-        let g = self.shear_modulus();
+        let g = self.isotropic_shear_modulus();
         let mut c = Matrix5::zeros();
         c[(0, 0)] = f;
         c[(1, 1)] = f;

@@ -332,6 +332,7 @@ impl Mitc4 {
             }
         }
         let c = material.lamina_matrix();
+        let c_bending = material.bending_lamina_matrix();
         let h = thickness;
         let mut gauss = [GaussData {
             shape: centre,
@@ -363,7 +364,10 @@ impl Mitc4 {
                 .ok_or_else(|| degenerate("singular covariant base".into()))?;
             let ct = t.transpose() * c * t;
             let cm = ct * h;
-            let cb = ct.fixed_view::<3, 3>(0, 0).into_owned() * (h * h * h / 12.0);
+            let cb = (t.transpose() * c_bending * t)
+                .fixed_view::<3, 3>(0, 0)
+                .into_owned()
+                * (h * h * h / 12.0);
             // surface coordinates: J[a][alpha] = t_a . A_alpha
             let (t1, t2) = (surface[0], surface[1]);
             let j = nalgebra::Matrix2::new(t1.dot(&ar), t1.dot(&as_), t2.dot(&ar), t2.dot(&as_));
@@ -973,6 +977,7 @@ impl Mitc4 {
     /// Lamina resultants of the generalized strains at the Gauss points.
     fn resultants_of(&self, es: &[Strain8; 4]) -> [ShellResultants; 4] {
         let c = self.material.lamina_matrix();
+        let c_bending = self.material.bending_lamina_matrix();
         let h = self.thickness;
         let mut out = [ShellResultants::default(); 4];
         for (g, o) in out.iter_mut().enumerate() {
@@ -980,7 +985,7 @@ impl Mitc4 {
             let e = &es[g];
             let sm = c * (gd.t * e.fixed_rows::<5>(0)) * h;
             let kb = gd.t.fixed_view::<5, 3>(0, 0) * e.fixed_rows::<3>(5);
-            let sb = c * kb * (h * h * h / 12.0);
+            let sb = c_bending * kb * (h * h * h / 12.0);
             *o = ShellResultants {
                 membrane: [sm[0], sm[1], sm[2]],
                 bending: [sb[0], sb[1], sb[2]],

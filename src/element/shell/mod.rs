@@ -150,7 +150,7 @@ pub mod rotation;
 
 pub use assemble::{ShellAssembly, ShellMeshState};
 pub use directors::{shell_directors, ShellDirectors, DEFAULT_FOLD_ANGLE_DEG};
-pub use material::PlaneStressMaterial;
+pub use material::{OrthotropicLamina, PlaneStressMaterial};
 pub use membrane::{MembraneEnhancement, MembraneFormulation};
 pub use mitc4::{ElementState, MassKind, Mitc4, ShellResultants, GAUSS_POINTS};
 pub use pressure::PressureSurface;
