@@ -118,7 +118,8 @@ fn inflated_sidewall_tension_satisfies_the_membrane_equilibrium_and_eq_27() {
         // (second Piola-Kirchhoff type); the true (Cauchy) tension per deformed length is
         // N = S lambda_phi / lambda_theta for the meridional one and S lambda_theta /
         // lambda_phi for the hoop one, lambda the principal stretches
-        let dist = |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+        let dist =
+            |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
         let l_phi = dist(mer.points[k + 1], mer.points[k - 1])
             / dist(mer.reference[k + 1], mer.reference[k - 1]);
         let l_theta = x[1] / mer.reference[k][1];
@@ -135,7 +136,10 @@ fn inflated_sidewall_tension_satisfies_the_membrane_equilibrium_and_eq_27() {
         worst = worst.max(err);
     }
     println!("Laplace: worst relative error {worst:.2e}");
-    assert!(worst < 0.03, "normal membrane equilibrium off by {worst:.3}");
+    assert!(
+        worst < 0.03,
+        "normal membrane equilibrium off by {worst:.3}"
+    );
     // Eq. 27 on the inflated arc
     let widest = (0..=m)
         .max_by(|&a, &b| mer.points[a][0].total_cmp(&mer.points[b][0]))

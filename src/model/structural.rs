@@ -184,9 +184,15 @@ impl StructuralModel {
             parts.push(ShellPart {
                 name: "wheel",
                 // the inflation pressure on the rim's outer (cavity-side) surface, Section 3.5;
-                // the rim normals point away from the cavity, as the ring's do
+                // the rim normals point away from the cavity, as the ring's do. With the
+                // membrane sidewall and `prestress.pressure_surface = "mid"` on the rim's
+                // mid-surface, so that ring, walls and rim close exactly
                 pressure_elements: w.wetted_elements.clone(),
-                pressure_surface: PressureSurface::Inner,
+                pressure_surface: if membrane.is_some() && surface == PressureSurface::Mid {
+                    PressureSurface::Mid
+                } else {
+                    PressureSurface::Inner
+                },
                 loss_factor: config.wheel.loss_factor,
                 mesh: w.shell.clone(),
                 offset: n_ring,
@@ -619,6 +625,35 @@ impl StructuralModel {
         }
         let r = f_ext.iter().zip(&f_int).map(|(a, b)| a - b).collect();
         (r, self.pattern.to_faer(v))
+    }
+
+    /// The follower-pressure load stiffness `K_p = -df_p/du` alone (Schweizerhof & Ramm 1984,
+    /// [`crate::element::shell::PressureSurface`]) of the inflation pressure on every loaded
+    /// element at the states `states` (one per part), for load factor `lambda`. Symmetric when
+    /// the loaded surface is closed or its boundary fixed (the potential `-p V`), not for the
+    /// open band.
+    pub fn pressure_stiffness(
+        &self,
+        states: &[ShellMeshState],
+        load_factor: f64,
+    ) -> SparseColMat<usize, f64> {
+        let mut v = self.pattern.zeros();
+        let mut f = vec![0.0; self.n()];
+        for (p, st) in self.parts.iter().zip(states) {
+            if self.pressure != 0.0 && !p.pressure_elements.is_empty() {
+                p.assembly.add_pressure(
+                    st,
+                    load_factor * self.pressure,
+                    p.pressure_surface,
+                    Some(&p.pressure_elements),
+                    &self.plan,
+                    p.first_block,
+                    &mut v,
+                    &mut f,
+                );
+            }
+        }
+        self.pattern.to_faer(v)
     }
 
     /// Applies an increment (by equation) to the part states.
