@@ -342,14 +342,16 @@ pub struct Mesh {
     pub shell_formulation: ShellFormulation,
     /// Elements across each membrane sidewall's arc, bead to ring edge
     /// (`sidewall.model = "membrane"`); around the circumference it takes the ring's division.
-    /// Default 6: the mesh-convergence study of `docs/sidewall.md` (test
-    /// `sidewall_membrane_convergence`).
+    /// Default 8: on the default tyre (ring-only, cyclic path) the axial, torsion and (1,0)
+    /// modes converge as O(h^2.3-2.7) and lie within 0.21 % of the extrapolated limit at 8
+    /// elements, the (2,2) cross-sectional mode within 0.8 % (at 6: 0.4 % and 1.5 %); test
+    /// `sidewall_membrane_convergence`, `docs/sidewall.md`.
     #[serde(default = "default_sidewall_elements")]
     pub sidewall_elements: usize,
 }
 
 fn default_sidewall_elements() -> usize {
-    6
+    8
 }
 
 impl Default for Mesh {
