@@ -130,17 +130,63 @@ pub struct PressurizedArc {
     pub length: f64,
     /// Meridional membrane stiffness Q_m (N/m); `f64::INFINITY` for the inextensible membrane.
     pub membrane_stiffness: f64,
+    /// How the tension follows the stretch.
+    pub law: StretchLaw,
+}
+
+/// The membrane's tension-stretch law (plane strain, `lambda = L / L_0`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StretchLaw {
+    /// `T = Q_m (lambda - 1)`.
+    Linear,
+    /// Saint Venant-Kirchhoff, the shell element's: the second Piola-Kirchhoff resultant
+    /// `S = Q_m (lambda^2 - 1) / 2` per reference length, the true tension `T = lambda S`
+    /// (Bathe, *Finite Element Procedures*, 2nd ed., Sec. 6.6).
+    SaintVenantKirchhoff,
 }
 
 impl PressurizedArc {
-    /// Radius R (m) and angle theta (rad) of the arc over chord `c` (m), by bisection on
-    /// `theta` in (0, 2 pi): `c(theta) = 2 R(theta) sin(theta/2)` with
-    /// `R(theta) = L_0 / (theta - p L_0 / Q_m)` falls monotonically from the straight string.
+    /// The stretch under tension `T`.
+    fn stretch(&self, tension: f64) -> f64 {
+        if self.membrane_stiffness.is_infinite() {
+            return 1.0;
+        }
+        let x = tension / self.membrane_stiffness;
+        match self.law {
+            StretchLaw::Linear => 1.0 + x,
+            StretchLaw::SaintVenantKirchhoff => {
+                // lambda^3 - lambda - 2 x = 0 by Newton from 1 + x
+                let mut l = 1.0 + x;
+                for _ in 0..50 {
+                    l -= (l * l * l - l - 2.0 * x) / (3.0 * l * l - 1.0);
+                }
+                l
+            }
+        }
+    }
+
+    /// Radius R (m) and angle theta (rad) of the arc over chord `c` (m): `R theta = L_0
+    /// lambda(p R)` fixes `R(theta)` (bisection on R), and `c(theta) = 2 R(theta) sin(theta/2)`
+    /// falls monotonically from the straight string (bisection on theta).
     pub fn shape(&self, chord: f64) -> (f64, f64) {
-        let k = self.pressure * self.length / self.membrane_stiffness;
-        let radius = |theta: f64| self.length / (theta - k);
+        let radius = |theta: f64| {
+            // g(R) = R theta - L_0 lambda(p R), increasing from R = 0 where it is -L_0 lambda(0)
+            let (mut lo, mut hi) = (0.0, 1.0);
+            while hi * theta - self.length * self.stretch(self.pressure * hi) < 0.0 && hi < 1e9 {
+                hi *= 2.0;
+            }
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if mid * theta - self.length * self.stretch(self.pressure * mid) < 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
         let chord_of = |theta: f64| 2.0 * radius(theta) * (0.5 * theta).sin();
-        let (mut lo, mut hi) = (k + 1e-12, 2.0 * PI - 1e-9);
+        let (mut lo, mut hi) = (1e-6, 2.0 * PI - 1e-9);
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
             if chord_of(mid) > chord {
@@ -200,6 +246,7 @@ mod tests {
             pressure: 1e5,
             length: PI * 0.05,
             membrane_stiffness: f64::INFINITY,
+            law: StretchLaw::Linear,
         };
         let (r, th) = arc.shape(0.1);
         assert!((r - 0.05).abs() < 1e-10 && (th - PI).abs() < 1e-8);
