@@ -240,6 +240,12 @@ pub fn calibration_modes(
 /// Updates the sidewall stiffness on the FE model so the damped axial, torsion and (1,0)
 /// frequencies match `config.measured_modes` (Section 4.1; see the module doc).
 pub fn calibrate(config: &Config, params: &CalibrationParams) -> Result<CalibrationReport> {
+    if config.sidewall.model == crate::config::SidewallModel::Membrane {
+        // the update acts on the spring constants, which the membrane sidewall does not use
+        return Err(Error::Input(
+            "calibrate updates the spring stiffnesses k_a, k_theta, k_3 (Section 4.1); with sidewall.model = \"membrane\" they are not used and nothing would change. Calibrating the membrane wall (e.g. sidewall.membrane.shear_modulus against torsion) is not implemented yet: set its [sidewall.membrane] values by hand, or calibrate with sidewall.model = \"springs\"".into(),
+        ));
+    }
     let start = std::time::Instant::now();
     let sp = config.sidewall_parameters().map_err(Error::Config)?;
     let initial = SidewallStiffness {
