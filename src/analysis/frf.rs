@@ -38,6 +38,7 @@ use std::time::Instant;
 use faer::c64;
 use serde::Serialize;
 
+use super::rotation_frf::{fixed_frame_frf, FrfFrame};
 use super::system::{SystemOptions, TyreSystem};
 use crate::config::Config;
 use crate::error::{Error, Result};
@@ -330,6 +331,9 @@ pub struct FrfRequest {
     pub compare: Vec<Variant>,
     /// Progress messages on stderr.
     pub progress: bool,
+    /// The frame of the drive and the responses of a spinning tyre
+    /// ([`super::rotation_frf`]; at rest the two coincide).
+    pub frame: FrfFrame,
 }
 
 impl FrfRequest {
@@ -350,6 +354,7 @@ impl FrfRequest {
             structural_modes: 80,
             compare: Vec::new(),
             progress: false,
+            frame: FrfFrame::Fixed,
         }
     }
 }
@@ -462,6 +467,11 @@ pub struct FrfReport {
     pub method: FrfMethod,
     /// Frequencies (Hz).
     pub frequencies_hz: Vec<f64>,
+    /// The frame the drives and responses are fixed in (`"fixed"`: the ground, `"rotating"`:
+    /// the spinning tyre; [`super::rotation_frf`]).
+    pub frame: FrfFrame,
+    /// Spin speed Omega of the tyre (rad/s; 0 at rest, where the frames coincide).
+    pub rotation_speed_rad_s: f64,
     /// The requested variant first, then the comparison variants.
     pub variants: Vec<VariantFrf>,
 }
@@ -585,6 +595,12 @@ fn resolve_point(model: &StructuralModel, p: &PointSpec) -> Result<ResolvedPoint
         terms,
         uff: (node as i64 + 1, uff_direction(&d)),
     })
+}
+
+/// The unit force (and the displacement output) of a structural point: `(equation,
+/// direction component)` terms ([`parse_point`]'s node and direction, as `frf` resolves it).
+pub fn point_terms(model: &StructuralModel, p: &PointSpec) -> Result<SparseVector> {
+    resolve_point(model, p).map(|r| r.terms)
 }
 
 /// A response's observation, quantity, units and kind.
@@ -780,7 +796,11 @@ fn variant_frf(
         ),
     );
     let sweep = crate::progress::stage(format!("{}: FRF sweep, {nf} frequencies", variant.name()));
+    let fixed_frame = req.frame == FrfFrame::Fixed && system.structure.spin_speed != 0.0;
     let data = match req.method {
+        FrfMethod::Subspace if fixed_frame => {
+            fixed_frame_frf(&system, &inputs, &outputs, &req.frequencies_hz)?
+        }
         FrfMethod::Subspace => system.frf_subspace(&inputs, &outputs, &req.frequencies_hz)?,
         FrfMethod::Direct => {
             let sys = system.physical_system()?;
@@ -852,6 +872,17 @@ pub fn frf_analysis(config: &Config, req: &FrfRequest) -> Result<FrfReport> {
     if req.frequencies_hz.is_empty() {
         return Err(Error::Input("no frequencies to compute".into()));
     }
+    if req.method == FrfMethod::Direct
+        && req.frame == FrfFrame::Fixed
+        && config.tyre.rotation_speed != 0.0
+    {
+        return Err(Error::Input(
+            "the fixed-frame FRF of a spinning tyre is a subspace FRF (its harmonics are \
+             solved at shifted frequencies, `docs/rotation.md`): drop --method direct, or \
+             ask for the rotating frame (--frame rotating)"
+                .into(),
+        ));
+    }
     if req.structural_modes == 0 {
         return Err(Error::Input(
             "the subspace needs at least one structural mode".into(),
@@ -883,6 +914,8 @@ pub fn frf_analysis(config: &Config, req: &FrfRequest) -> Result<FrfReport> {
     Ok(FrfReport {
         method: req.method,
         frequencies_hz: req.frequencies_hz.clone(),
+        frame: req.frame,
+        rotation_speed_rad_s: config.tyre.rotation_speed,
         variants,
     })
 }
@@ -910,6 +943,18 @@ impl FrfReport {
     pub fn to_text(&self) -> String {
         let mut s = String::new();
         let f = &self.frequencies_hz;
+        if self.rotation_speed_rad_s != 0.0 {
+            s.push_str(&match self.frame {
+                FrfFrame::Fixed => format!(
+                    "fixed frame: drives and responses fixed in space, the tyre spinning at {:.3} rad/s (each harmonic n solved at f +/- n Omega / 2 pi in the rotating frame)\n",
+                    self.rotation_speed_rad_s
+                ),
+                FrfFrame::Rotating => format!(
+                    "rotating frame: drives and responses turning with the tyre, spinning at {:.3} rad/s\n",
+                    self.rotation_speed_rad_s
+                ),
+            });
+        }
         for v in &self.variants {
             s.push_str(&format!(
                 "{} model, {} DOFs (reduced {}), {} frequencies {:.2}..{:.2} Hz, {:?}: model {:.2} s, sweep {:.3} s\n",

@@ -332,20 +332,7 @@ pub fn rotating_modes(system: &TyreSystem) -> Result<Vec<RotatingMode>> {
             if m == 0 {
                 return Ok(Vec::new());
             }
-            let ms = b.structural_size();
-            let g = b.matrices.gyroscopic.as_ref().ok_or_else(|| {
-                Error::Solve("a spinning model's block has no gyroscopic matrix".into())
-            })?;
-            let gr = sparse_gram(g.as_ref(), b.basis.as_ref(), b.basis.as_ref());
-            let mut viscous = Mat::<f64>::zeros(m, m);
-            viscous.get_mut(0..ms, 0..ms).copy_from(&gr);
-            let gyro = ReducedModel {
-                mass: b.reduced.mass.clone(),
-                stiffness: b.reduced.stiffness.clone(),
-                viscous,
-                hysteretic: Mat::<f64>::zeros(m, m),
-            };
-            let d = gyro.decompose()?;
+            let d = gyroscopic_model(system, bi)?.decompose()?;
             let mut out = Vec::new();
             for (k, l) in d.eigenvalues.iter().enumerate() {
                 // the roots j omega, omega > 0 (the static uniform-pressure root at 0 out)
@@ -365,6 +352,53 @@ pub fn rotating_modes(system: &TyreSystem) -> Result<Vec<RotatingMode>> {
     sort_modes(&mut all);
     all.truncate(basis_size(system.report_count, usize::MAX).min(all.len()));
     Ok(all)
+}
+
+/// The undamped gyroscopic reduced model of block `block` (module docs): `M_r`, `K_r` and
+/// `2 Omega G_r` as its viscous matrix, no damping.
+fn gyroscopic_model(system: &TyreSystem, block: usize) -> Result<ReducedModel> {
+    let b = &system.blocks[block];
+    let m = b.size();
+    let ms = b.structural_size();
+    let g =
+        b.matrices.gyroscopic.as_ref().ok_or_else(|| {
+            Error::Solve("a spinning model's block has no gyroscopic matrix".into())
+        })?;
+    let gr = sparse_gram(g.as_ref(), b.basis.as_ref(), b.basis.as_ref());
+    let mut viscous = Mat::<f64>::zeros(m, m);
+    viscous.get_mut(0..ms, 0..ms).copy_from(&gr);
+    Ok(ReducedModel {
+        mass: b.reduced.mass.clone(),
+        stiffness: b.reduced.stiffness.clone(),
+        viscous,
+        hysteretic: Mat::<f64>::zeros(m, m),
+    })
+}
+
+/// Every root `lambda` of every block's undamped gyroscopic model `M_r q'' + 2 Omega G_r q' +
+/// K_r q = 0` (both signs of `Im lambda`), with its block. With `M` and `K` symmetric positive
+/// definite and `G` skew, every root is on the imaginary axis: `q^H (lambda^2 M + 2 lambda
+/// Omega G + K) q = 0` has `q^H G q` imaginary, so `lambda` solves a real-coefficient
+/// quadratic in `j lambda` with a positive discriminant (Geradin & Rixen, "Mechanical
+/// Vibrations", 3rd ed., Sec. 7.4; the Kelvin-Tait-Chetaev theorem of gyroscopic stability).
+/// A root off the axis below the critical speed would be a spurious flutter pair.
+pub fn gyroscopic_roots(system: &TyreSystem) -> Result<Vec<(usize, c64)>> {
+    use rayon::prelude::*;
+    let per_block: Vec<Result<Vec<(usize, c64)>>> = (0..system.blocks.len())
+        .into_par_iter()
+        .map(|bi| {
+            if system.blocks[bi].size() == 0 || system.structure.spin_speed == 0.0 {
+                return Ok(Vec::new());
+            }
+            let d = gyroscopic_model(system, bi)?.decompose()?;
+            Ok(d.eigenvalues.iter().map(|&l| (bi, l)).collect())
+        })
+        .collect();
+    let mut out = Vec::new();
+    for r in per_block {
+        out.extend(r?);
+    }
+    Ok(out)
 }
 
 fn sort_modes(modes: &mut [RotatingMode]) {

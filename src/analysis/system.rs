@@ -687,14 +687,25 @@ impl TyreSystem {
                         if counts[idx] == 0 && !with_loads {
                             return Ok(None);
                         }
+                        // spinning: the loads' quarter turns too, so that the basis holds
+                        // the static responses of both travelling harmonics `e^{+-j n theta}`
+                        // of each load (the fixed-frame FRF drives them at different
+                        // frequencies; `super::rotation_frf`)
+                        let turned = structure.spin_speed != 0.0 && sym.multiplicity(n) == 2;
+                        let n_loads = full_loads.len();
                         let mut loads = Mat::<f64>::zeros(
                             sym.harmonic_size(n, Side::Structural),
-                            full_loads.len(),
+                            if turned { 2 * n_loads } else { n_loads },
                         );
                         for (j, f) in full_loads.iter().enumerate() {
-                            for (i, v) in
-                                sym.project(n, Side::Structural, f).into_iter().enumerate()
-                            {
+                            let part = sym.project(n, Side::Structural, f);
+                            if turned {
+                                let quarter = sym.quarter_turn(n, Side::Structural, &part);
+                                for (i, v) in quarter.into_iter().enumerate() {
+                                    loads[(i, n_loads + j)] = v;
+                                }
+                            }
+                            for (i, v) in part.into_iter().enumerate() {
                                 loads[(i, j)] = v;
                             }
                         }

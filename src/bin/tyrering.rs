@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 use serde::Serialize;
 
+use tyrering::analysis::rotation_frf::FrfFrame;
 use tyrering::analysis::{
     calibrate, campbell, cavity, export, frf, mac, modes, sensitivity, study, visual, wheel,
 };
@@ -64,7 +65,8 @@ struct SpeedArg {
     /// Road speed (km/h): the tyre spins at `V / r` about its axle (r = `tyre.rolling_radius`,
     /// default `tyre.outer_radius`), in place of `tyre.rotation_speed` (rad/s). Modes are
     /// reported as forward and backward waves in the rotating and the ground-fixed frame
-    /// (`docs/rotation.md`); the FRF is that of the rotating frame.
+    /// (`docs/rotation.md`); the FRF is that of a drive and responses fixed in space (`frf
+    /// --frame rotating`: turning with the tyre).
     #[arg(long = "speed-kmh", value_name = "V")]
     speed_kmh: Option<f64>,
 }
@@ -117,6 +119,10 @@ fn parse_exact(s: &str) -> std::result::Result<ExactChoice, String> {
 
 fn parse_solver(s: &str) -> std::result::Result<SolverChoice, String> {
     SolverChoice::parse(s).ok_or_else(|| format!("`{s}` is not a solver; use auto, cyclic or 3d"))
+}
+
+fn parse_frame(s: &str) -> std::result::Result<FrfFrame, String> {
+    FrfFrame::parse(s).ok_or_else(|| format!("`{s}` is not a frame; use fixed or rotating"))
 }
 
 /// Outputs of `modes` for viewing.
@@ -384,6 +390,10 @@ enum Command {
         solver: SolverArg,
         #[command(flatten)]
         speed: SpeedArg,
+        /// Frame of the drive and the responses of a spinning tyre: `fixed` (in space, the
+        /// ground: a road input and the spindle) or `rotating` (turning with the tyre).
+        #[arg(long, default_value = "fixed", value_parser = parse_frame)]
+        frame: FrfFrame,
     },
     /// Campbell diagram of the spinning tyre (`docs/rotation.md`): every mode below --f-max
     /// at every speed as forward and backward waves, tracked across the speeds by harmonic and
@@ -782,6 +792,7 @@ fn run(cli: Cli) -> Result<()> {
             compare_variants,
             solver,
             speed,
+            frame,
         } => {
             common.targets()?;
             for p in plot.iter().chain(uff.iter()) {
@@ -818,6 +829,7 @@ fn run(cli: Cli) -> Result<()> {
             request.method = method;
             request.structural_modes = modes;
             request.progress = true;
+            request.frame = frame;
             if compare_variants {
                 request.compare = vec![Variant::Full, Variant::RigidWheel, Variant::NoCavity];
             }

@@ -541,6 +541,31 @@ impl CyclicSymmetry {
         out
     }
 
+    /// `J x^`: the quarter turn of the real form of harmonic `n`, `(a, b) -> (-b, a)` over the
+    /// cosine and sine halves (zero for `n = 0` and `2n = N`, which have no sine half).
+    ///
+    /// Turning a field of harmonic `n` by `beta` about the axis,
+    /// `(T(beta) u)(theta) = R(beta) u(theta - beta)`, takes `a cos n s alpha + b sin n s alpha`
+    /// (module docs) to `a' = a cos n beta - b sin n beta`, `b' = a sin n beta + b cos n beta`:
+    /// `T(beta) = cos(n beta) I + sin(n beta) J`, exactly for `beta` a multiple of the sector
+    /// angle and as the harmonic's trigonometric interpolation between. `J^2 = -I`; `J` commutes
+    /// with every harmonic matrix (they commute with the turns), and its `-j` / `+j`
+    /// eigenvectors `(a, j a)` / `(a, -j a)` are the complex harmonics `a e^{+j n theta}` /
+    /// `a e^{-j n theta}`.
+    pub fn quarter_turn(&self, n: usize, side: Side, x: &[f64]) -> Vec<f64> {
+        if !is_doubled(n, self.sectors) {
+            return vec![0.0; x.len()];
+        }
+        let m = x.len() / 2;
+        let mut out = vec![0.0; x.len()];
+        for i in 0..m {
+            out[i] = -x[m + i];
+            out[m + i] = x[i];
+        }
+        debug_assert_eq!(x.len(), self.harmonic_size(n, side));
+        out
+    }
+
     /// Calls `visit(full equation, harmonic equation, weight)` for every nonzero of `E^_n`.
     #[allow(clippy::needless_range_loop)] // 3x3 rotation algebra by component index
     fn for_each_weight(
