@@ -161,8 +161,22 @@ pub struct CampbellReport {
     pub rows: Vec<FrameRow>,
     /// Wall time (s) of each speed (build, prestate, reduction, modes).
     pub seconds_per_speed: Vec<f64>,
+    /// What each speed's time went to (s): the system's stages
+    /// ([`crate::analysis::system::SystemTiming`]; the per-harmonic stages summed over the
+    /// harmonics solved in parallel) and the travelling waves (gyroscopic eigen solves and
+    /// their classification, wall time).
+    pub stage_seconds: Vec<SpeedCost>,
     /// Total wall time (s).
     pub timing_s: f64,
+}
+
+/// The cost of one speed of a Campbell diagram (s).
+#[derive(Debug, Clone, Serialize)]
+pub struct SpeedCost {
+    /// The system's stages: build, prestate, structural modes, acoustic modes, projection.
+    pub system: crate::analysis::system::SystemTiming,
+    /// The travelling waves ([`rotating_modes`]), wall time.
+    pub waves_s: f64,
 }
 
 /// Continues the tracks with the modes of speed index `k`.
@@ -339,6 +353,7 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
     let mut tracks: Vec<Track> = Vec::new();
     let mut rows = Vec::new();
     let mut seconds = Vec::new();
+    let mut stages = Vec::new();
     let mut solver = None;
     let count = request.spins.len();
     for (k, &spin) in request.spins.iter().enumerate() {
@@ -359,10 +374,15 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
                 ..Default::default()
             },
         )?;
+        let t_waves = Instant::now();
         let modes: Vec<RotatingMode> = rotating_modes(&system)?
             .into_iter()
             .filter(|m| m.frequency_rotating_hz <= request.f_max_hz)
             .collect();
+        stages.push(SpeedCost {
+            system: system.timing.clone(),
+            waves_s: t_waves.elapsed().as_secs_f64(),
+        });
         let speed = speed_of_spin(spin, radius);
         for m in &modes {
             rows.extend(frame_rows(m, speed));
@@ -387,6 +407,7 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
         critical_speeds: critical,
         rows,
         seconds_per_speed: seconds,
+        stage_seconds: stages,
         timing_s: t0.elapsed().as_secs_f64(),
     })
 }
@@ -480,6 +501,20 @@ impl CampbellReport {
             self.timing_s,
             self.timing_s / self.speeds_kmh.len().max(1) as f64
         );
+        if !self.stage_seconds.is_empty() {
+            let k = self.stage_seconds.len() as f64;
+            let mean =
+                |f: &dyn Fn(&SpeedCost) -> f64| self.stage_seconds.iter().map(f).sum::<f64>() / k;
+            s.push_str(&format!(
+                "per speed (mean): build {:.2} s, prestate {:.2} s, structural modes {:.2} s, acoustic modes {:.2} s, projection {:.2} s (summed over the harmonics), waves {:.2} s\n\n",
+                mean(&|c| c.system.build_s),
+                mean(&|c| c.system.prestress_s),
+                mean(&|c| c.system.structural_modes_s),
+                mean(&|c| c.system.acoustic_modes_s),
+                mean(&|c| c.system.projection_s),
+                mean(&|c| c.waves_s),
+            ));
+        }
         s.push_str(&t.to_text());
         s.push_str(
             "\ncritical (standing-wave) speeds: backward wave fixed at 0 Hz in the ground frame\n",

@@ -140,48 +140,82 @@ pub fn frame_rows(m: &RotatingMode, speed_kmh: f64) -> [FrameRow; 2] {
     ]
 }
 
-/// The ring's complex displacement (x, y, z of every ring node) of a 3-D structural field.
-fn ring_field(system: &TyreSystem, x: &[c64]) -> Vec<c64> {
+/// The full structural equation of the x, y, z translation of every ring node (`None`:
+/// constrained), node by node.
+fn ring_equations(system: &TyreSystem) -> Vec<Option<usize>> {
     let ring = system.structure.ring();
-    let mut out = Vec::with_capacity(3 * ring.mesh.nodes.len());
-    for node in 0..ring.mesh.nodes.len() {
-        for c in 0..3 {
-            out.push(
-                system
-                    .structure
-                    .dofmap
-                    .structural(ring.offset + node, c)
-                    .map_or(c64::new(0.0, 0.0), |eq| x[eq]),
-            );
+    (0..ring.mesh.nodes.len())
+        .flat_map(|node| {
+            (0..3).map(move |c| system.structure.dofmap.structural(ring.offset + node, c))
+        })
+        .collect()
+}
+
+/// The ring's complex displacement (x, y, z of every ring node) of complex reduced
+/// coordinates `q` of a block: the block vector expanded on the ring's equations only (on the
+/// cyclic path, [`crate::model::sector::CyclicSymmetry::expand_at`]; the whole model's
+/// expansion per mode cost more than the rest of the classification).
+fn ring_field(
+    system: &TyreSystem,
+    block: usize,
+    q: &[c64],
+    equations: &[Option<usize>],
+) -> Vec<c64> {
+    let b = &system.blocks[block];
+    let x = system.reduced_block_vector(block, q);
+    let xs = &x[..b.basis.nrows()];
+    let zero = c64::new(0.0, 0.0);
+    match (b.harmonic, &system.cyclic) {
+        (Some(n), Some(sym)) => {
+            let free: Vec<usize> = equations.iter().flatten().copied().collect();
+            let re: Vec<f64> = xs.iter().map(|z| z.re).collect();
+            let im: Vec<f64> = xs.iter().map(|z| z.im).collect();
+            let (re, im) = (sym.expand_at(n, &re, &free), sym.expand_at(n, &im, &free));
+            let mut k = 0;
+            equations
+                .iter()
+                .map(|eq| match eq {
+                    Some(_) => {
+                        k += 1;
+                        c64::new(re[k - 1], im[k - 1])
+                    }
+                    None => zero,
+                })
+                .collect()
         }
+        _ => equations
+            .iter()
+            .map(|eq| eq.map_or(zero, |e| xs[e]))
+            .collect(),
     }
-    out
 }
 
 /// `(|A|^2, |B|^2)` of order `n` of a ring field (module docs), summed over the radial,
 /// tangential and axial components.
 fn wave_powers(system: &TyreSystem, field: &[c64], n: usize) -> (f64, f64) {
     let nodes = &system.structure.ring().mesh.nodes;
-    let (mut pa, mut pb) = (0.0, 0.0);
-    for comp in 0..3 {
-        let (mut a, mut b) = (c64::new(0.0, 0.0), c64::new(0.0, 0.0));
-        for (k, p) in nodes.iter().enumerate() {
-            let theta = geometry::theta_of(p);
-            let e = match comp {
-                0 => geometry::radial(theta),
-                1 => geometry::circumferential(theta),
-                _ => [0.0, 1.0, 0.0],
-            };
-            let w = field[3 * k] * e[0] + field[3 * k + 1] * e[1] + field[3 * k + 2] * e[2];
-            let (s, c) = (n as f64 * theta).sin_cos();
+    let zero = c64::new(0.0, 0.0);
+    let (mut a, mut b) = ([zero; 3], [zero; 3]);
+    for (k, p) in nodes.iter().enumerate() {
+        let theta = geometry::theta_of(p);
+        let (s, c) = (n as f64 * theta).sin_cos();
+        let u = [field[3 * k], field[3 * k + 1], field[3 * k + 2]];
+        let frames = [
+            geometry::radial(theta),
+            geometry::circumferential(theta),
+            [0.0, 1.0, 0.0],
+        ];
+        for (comp, e) in frames.iter().enumerate() {
+            let w = u[0] * e[0] + u[1] * e[1] + u[2] * e[2];
             // A: coefficient of e^{-j n theta}, B: of e^{+j n theta}
-            a += w * c64::new(c, s);
-            b += w * c64::new(c, -s);
+            a[comp] += w * c64::new(c, s);
+            b[comp] += w * c64::new(c, -s);
         }
-        pa += a.norm_sqr();
-        pb += b.norm_sqr();
     }
-    (pa, pb)
+    (
+        a.iter().map(|z| z.norm_sqr()).sum(),
+        b.iter().map(|z| z.norm_sqr()).sum(),
+    )
 }
 
 /// The dominant circumferential order (0 ..= n_max) of a ring field.
@@ -211,11 +245,10 @@ fn classify(
     q: &[c64],
     omega_mode: f64,
     spin: f64,
+    equations: &[Option<usize>],
 ) -> RotatingMode {
     let b = &system.blocks[block];
-    let ms = b.structural_size();
-    let x = system.structural_shape_complex(block, &q[..ms]);
-    let field = ring_field(system, &x);
+    let field = ring_field(system, block, q, equations);
     let n = match b.harmonic {
         Some(n) => n,
         None => dominant_order(system, &field, 24),
@@ -256,6 +289,7 @@ fn classify(
 pub fn rotating_modes(system: &TyreSystem) -> Result<Vec<RotatingMode>> {
     let spin = system.structure.spin_speed;
     let tau = std::f64::consts::TAU;
+    let equations = ring_equations(system);
     if spin == 0.0 {
         let undamped = system.undamped_modes()?;
         let mut out = Vec::new();
@@ -291,10 +325,16 @@ pub fn rotating_modes(system: &TyreSystem) -> Result<Vec<RotatingMode>> {
                             .map(|(a, b)| c64::new(*a, s * b))
                             .collect()
                     };
-                    let first = classify(system, m.block, &wave(1.0), w, 0.0);
+                    let first = classify(system, m.block, &wave(1.0), w, 0.0, &equations);
                     // the other combination travels the other way
-                    let mut second =
-                        classify(system, m.block, &wave(-1.0), tau * p.frequency_hz, 0.0);
+                    let mut second = classify(
+                        system,
+                        m.block,
+                        &wave(-1.0),
+                        tau * p.frequency_hz,
+                        0.0,
+                        &equations,
+                    );
                     if first.n > 0 && second.direction == first.direction {
                         second.direction = match first.direction {
                             Direction::Forward => Direction::Backward,
@@ -308,7 +348,7 @@ pub fn rotating_modes(system: &TyreSystem) -> Result<Vec<RotatingMode>> {
                 }
                 None => {
                     let q: Vec<c64> = m.q.iter().map(|&a| c64::new(a, 0.0)).collect();
-                    let mut r = classify(system, m.block, &q, w, 0.0);
+                    let mut r = classify(system, m.block, &q, w, 0.0, &equations);
                     if r.n == 0 || m.pair.is_none() {
                         // a single standing mode (n = 0, or n = N/2)
                         r.direction = Direction::Standing;
@@ -340,7 +380,7 @@ pub fn rotating_modes(system: &TyreSystem) -> Result<Vec<RotatingMode>> {
                     continue;
                 }
                 let q: Vec<c64> = (0..m).map(|i| d.displacement_modes[(i, k)]).collect();
-                out.push(classify(system, bi, &q, l.im, spin));
+                out.push(classify(system, bi, &q, l.im, spin, &equations));
             }
             Ok(out)
         })

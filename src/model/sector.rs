@@ -530,14 +530,25 @@ impl CyclicSymmetry {
     /// `E^_n x^`: the full field (by full equation of `side`) of the real harmonic vector `x`.
     pub fn expand(&self, n: usize, side: Side, x: &[f64], n_full: usize) -> Vec<f64> {
         let mut out = vec![0.0; n_full];
-        self.for_each_weight(n, side, n_full, |full, h, w| out[full] += w * x[h]);
+        self.for_each_weight(n, side, n_full, None, |full, h, w| out[full] += w * x[h]);
+        out
+    }
+
+    /// `(E^_n x^)[equations]`: the full structural field of the real harmonic vector `x` on the
+    /// listed full structural equations only (a part of the model, e.g. the ring's, at the cost
+    /// of those equations).
+    pub fn expand_at(&self, n: usize, x: &[f64], equations: &[usize]) -> Vec<f64> {
+        let mut out = vec![0.0; equations.len()];
+        self.for_each_weight(n, Side::Structural, 0, Some(equations), |slot, h, w| {
+            out[slot] += w * x[h]
+        });
         out
     }
 
     /// `E^_n^T f`: the harmonic part of a full vector `f` (orthonormal projection).
     pub fn project(&self, n: usize, side: Side, f: &[f64]) -> Vec<f64> {
         let mut out = vec![0.0; self.harmonic_size(n, side)];
-        self.for_each_weight(n, side, f.len(), |full, h, w| out[h] += w * f[full]);
+        self.for_each_weight(n, side, f.len(), None, |full, h, w| out[h] += w * f[full]);
         out
     }
 
@@ -566,13 +577,16 @@ impl CyclicSymmetry {
         out
     }
 
-    /// Calls `visit(full equation, harmonic equation, weight)` for every nonzero of `E^_n`.
+    /// Calls `visit(full equation, harmonic equation, weight)` for every nonzero of `E^_n` of
+    /// the full equations `0 .. n_full`; with `only` (structural side), for the listed full
+    /// equations, and the first argument is then the position in the list.
     #[allow(clippy::needless_range_loop)] // 3x3 rotation algebra by component index
     fn for_each_weight(
         &self,
         n: usize,
         side: Side,
         n_full: usize,
+        only: Option<&[usize]>,
         mut visit: impl FnMut(usize, usize, f64),
     ) {
         let doubled = is_doubled(n, self.sectors);
@@ -592,7 +606,7 @@ impl CyclicSymmetry {
         match side {
             Side::Structural => {
                 let m = self.structural_size();
-                for full in 0..n_full {
+                let mut visit_equation = |slot: usize, full: usize| {
                     let (k, s, c) = self.structural_image(full);
                     let (sn, cs) = phase[s];
                     let r = &rotations[s];
@@ -603,10 +617,22 @@ impl CyclicSymmetry {
                             continue;
                         }
                         if let Some(h) = self.master_equation[k][group + cc] {
-                            visit(full, h, norm * cs * w);
+                            visit(slot, h, norm * cs * w);
                             if doubled {
-                                visit(full, m + h, norm * sn * w);
+                                visit(slot, m + h, norm * sn * w);
                             }
+                        }
+                    }
+                };
+                match only {
+                    Some(list) => {
+                        for (slot, &full) in list.iter().enumerate() {
+                            visit_equation(slot, full);
+                        }
+                    }
+                    None => {
+                        for full in 0..n_full {
+                            visit_equation(full, full);
                         }
                     }
                 }
