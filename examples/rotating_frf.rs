@@ -49,7 +49,10 @@ fn main() -> tyrering::Result<()> {
         );
         reports.push(r);
     }
-    for (k, file) in [(0, "frf_rotating_point.png"), (1, "frf_rotating_spindle.png")] {
+    for (k, file) in [
+        (0, "frf_rotating_point.png"),
+        (1, "frf_rotating_spindle.png"),
+    ] {
         let first = &reports[0].primary().pairs[k];
         let mut curves = Vec::new();
         for (v, r) in speeds.iter().zip(&reports) {
@@ -73,7 +76,10 @@ fn main() -> tyrering::Result<()> {
             println!("{} at {v} km/h: peaks {pk}", p.name);
         }
         let fig = FrfPlot {
-            title: format!("{}, full tyre, drive and response fixed in space", first.name),
+            title: format!(
+                "{}, full tyre, drive and response fixed in space",
+                first.name
+            ),
             quantity: first.quantity.clone(),
             units: first.units.clone(),
             scale: MagnitudeScale::Log10,

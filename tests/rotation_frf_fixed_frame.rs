@@ -16,7 +16,14 @@
 //!   pressure, `frf_reciprocity`), so this runs without inflation pressure: the prestate is the
 //!   centrifugal one, whose load stiffness `-Omega^2 M_c` is symmetric.
 //! - The undamped gyroscopic roots stay on the imaginary axis at 0, 100 and 200 km/h (no
-//!   spurious flutter below the critical speed).
+//!   spurious flutter below the critical speed), ring-only and full (wheel and cavity, 48
+//!   sectors). The full variant's default basis, whose acoustic part holds the rigid-wall modes
+//!   to 1500 Hz and the quasi-static pressure fields of the structural basis, leaves the roots
+//!   in the band off the axis by up to 1.75e-4 relative (fwd / bwd waves of one harmonic with
+//!   opposite signs, not a flutter pair of equal frequencies); with the modes to 600 Hz and no
+//!   quasi-static fields it is 1e-7. The off-axis part comes with that ill-conditioned part of
+//!   the reduced state matrix (roots to ~10 kHz), not with the speed band: it is checked at
+//!   both bases.
 
 mod common_cli;
 
@@ -33,6 +40,12 @@ use tyrering::post::identify::ModeFamily;
 use tyrering::solve::frf::{Observation, ResponseKind, SparseVector};
 
 const MESH: [&str; 2] = ["mesh.circumferential_elements=48", "mesh.axial_elements=6"];
+/// The wheel and the cavity of the full variant on the ring's 48 sectors.
+const FULL_MESH: [&str; 3] = [
+    "wheel.mesh.circumferential_elements=48",
+    "wheel.mesh.meridional_element_size=0.012",
+    "cavity.circumferential_elements=48",
+];
 
 fn config(extra: &[String]) -> Config {
     let mut sets: Vec<String> = MESH.iter().map(|s| s.to_string()).collect();
@@ -49,7 +62,16 @@ fn spin_at(config: &Config, speed_kmh: f64) -> String {
 
 /// The system with the static corrections of `points`, and their unit forces.
 fn system_with_points(c: &Config, points: &[&str]) -> (TyreSystem, Vec<(String, SparseVector)>) {
-    let pre = tyrering::model::structural::StructuralModel::build(c, Variant::RingOnly).unwrap();
+    system_of(c, Variant::RingOnly, points)
+}
+
+/// [`system_with_points`] of a variant.
+fn system_of(
+    c: &Config,
+    variant: Variant,
+    points: &[&str],
+) -> (TyreSystem, Vec<(String, SparseVector)>) {
+    let pre = tyrering::model::structural::StructuralModel::build(c, variant).unwrap();
     let forces: Vec<(String, SparseVector)> = points
         .iter()
         .map(|p| {
@@ -61,7 +83,7 @@ fn system_with_points(c: &Config, points: &[&str]) -> (TyreSystem, Vec<(String, 
         .collect();
     let system = TyreSystem::build(
         c,
-        Variant::RingOnly,
+        variant,
         &SystemOptions {
             structural_modes: 40,
             static_corrections: forces.iter().map(|f| f.1.clone()).collect(),
@@ -283,38 +305,63 @@ fn fixed_frame_frf_is_reciprocal_with_the_spin_reversed() {
     assert!(plain > 1e-2, "{plain:e}");
 }
 
+/// The largest `|Re lambda| / |lambda|` of the gyroscopic roots in the band of the reported
+/// waves (up to 5 % above the highest), and the number of roots.
+fn off_axis_in_band(system: &TyreSystem) -> (f64, usize, f64) {
+    let roots = gyroscopic_roots(system).unwrap();
+    let modes = rotating_modes(system).unwrap();
+    let top = modes.last().map_or(0.0, |m| m.frequency_rotating_hz);
+    let worst = roots
+        .iter()
+        .filter(|(_, l)| {
+            let f = l.norm() / std::f64::consts::TAU;
+            f > 1.0 && f <= 1.05 * top
+        })
+        .map(|(_, l)| l.re.abs() / l.norm())
+        .fold(0.0, f64::max);
+    (worst, roots.len(), top)
+}
+
 #[test]
 fn undamped_gyroscopic_modes_stay_real_below_the_critical_speed() {
     let base = config(&[]);
-    for speed in [0.0, 100.0, 200.0] {
-        let c = config(&[spin_at(&base, speed)]);
-        let system = TyreSystem::build(
-            &c,
-            Variant::RingOnly,
-            &SystemOptions {
-                structural_modes: 40,
-                ..Default::default()
-            },
-        )
-        .unwrap();
-        // at rest: the undamped modes refuse a flutter pair
-        system.undamped_modes().expect("no flutter at rest");
-        let roots = gyroscopic_roots(&system).unwrap();
-        assert_eq!(roots.is_empty(), speed == 0.0);
-        let mut worst = 0.0f64;
-        for (_, l) in &roots {
-            if l.norm() > std::f64::consts::TAU * 1.0 {
-                worst = worst.max(l.re.abs() / l.norm());
+    // (variant, acoustic basis: cutoff (Hz) and static corrections, limit)
+    let cases = [
+        (Variant::RingOnly, 1500.0, true, 3e-9),
+        (Variant::Full, 1500.0, true, 6e-4),
+        (Variant::Full, 600.0, false, 1e-6),
+    ];
+    let mut failures = Vec::new();
+    for (variant, cutoff, corrections, limit) in cases {
+        for speed in [0.0, 100.0, 200.0] {
+            let mut sets: Vec<String> = FULL_MESH.iter().map(|s| s.to_string()).collect();
+            sets.push(spin_at(&base, speed));
+            let c = config(&sets);
+            let system = TyreSystem::build(
+                &c,
+                variant,
+                &SystemOptions {
+                    structural_modes: 40,
+                    acoustic_cutoff_hz: cutoff,
+                    acoustic_static_correction: corrections,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            // the stationary undamped modes of the same system (G left out): no flutter pair
+            system.undamped_modes().expect("no flutter");
+            let (worst, roots, top) = off_axis_in_band(&system);
+            assert_eq!(roots == 0, speed == 0.0);
+            eprintln!(
+                "{} (acoustic cutoff {cutoff} Hz, static corrections {corrections}) at {speed} km/h: {roots} roots, worst |Re lambda| / |lambda| below {top:.1} Hz: {worst:.2e}",
+                variant.name()
+            );
+            if worst >= limit {
+                failures.push(format!("{} at {speed} km/h: {worst:e}", variant.name()));
             }
         }
-        let modes = rotating_modes(&system).unwrap();
-        eprintln!(
-            "{speed} km/h: {} roots, worst |Re lambda| / |lambda| {worst:.2e}; {} waves",
-            roots.len(),
-            modes.len()
-        );
-        assert!(worst < 3e-8, "{speed} km/h: {worst:e}");
     }
+    assert!(failures.is_empty(), "{failures:?}");
 }
 
 #[test]
@@ -393,4 +440,44 @@ fn cli_frf_at_a_road_speed_is_the_fixed_frames() {
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("cyclic"), "{stderr}");
     assert!(!direct.exists());
+}
+
+#[test]
+fn the_cavity_peak_reaches_the_spindle_split_by_the_spin() {
+    // the full variant (coarse, 48 sectors), light tread damping: the vertical spindle force
+    // of a radial force at the contact point shows the cavity mode (n = 1) at the fixed-frame
+    // frequencies of its forward and backward waves (Thompson 1995; Feng & Gu 2011)
+    let base = config(&[]);
+    let mut sets: Vec<String> = FULL_MESH.iter().map(|s| s.to_string()).collect();
+    sets.push("treadband.loss_factor=0.01".into());
+    sets.push(spin_at(&base, 100.0));
+    let c = config(&sets);
+    let (system, forces) = system_of(&c, Variant::Full, &["radial@90deg"]);
+    let modes = rotating_modes(&system).unwrap();
+    let spindle = system
+        .structure
+        .spindle_loads(&system.prestate, system.cavity.as_ref());
+    let outputs = vec![(spindle[2].clone(), ResponseKind::Receptance)];
+    let df = 0.01;
+    let freqs: Vec<f64> = (0..10000).map(|k| 180.0 + df * k as f64).collect();
+    let h = fixed_frame_frf(&system, &forces, &outputs, &freqs).unwrap();
+    let fz = &h.values[0][0];
+    let mut worst = 0.0f64;
+    for d in [Direction::Forward, Direction::Backward] {
+        let m = modes
+            .iter()
+            .find(|m| m.id.family == ModeFamily::Acoustic && m.n == 1 && m.direction == d)
+            .unwrap_or_else(|| panic!("no acoustic 1 {d:?} wave"));
+        let predicted = m.frequency_fixed_hz;
+        let peak = nearest_peak(&freqs, fz, predicted, 2.0).unwrap_or_else(|| {
+            panic!("acoustic 1 {d:?}: no spindle-fz peak near {predicted:.3} Hz")
+        });
+        let e = (peak - predicted).abs() / predicted;
+        eprintln!(
+            "spindle-fz, acoustic 1 {d:?}: rotating {:.3} Hz, fixed {predicted:.3} Hz, FRF peak {peak:.3} Hz ({e:.2e})",
+            m.frequency_rotating_hz
+        );
+        worst = worst.max(e);
+    }
+    assert!(worst < 1e-3, "{worst:e}");
 }
