@@ -151,13 +151,13 @@ fn nearest_peak(freqs: &[f64], h: &[c64], f: f64, window: f64) -> Option<f64> {
         .min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs()))
 }
 
-fn wave<'a>(
-    modes: &'a [RotatingMode],
+fn wave(
+    modes: &[RotatingMode],
     n: usize,
     a: usize,
     family: Option<ModeFamily>,
     d: Direction,
-) -> &'a RotatingMode {
+) -> &RotatingMode {
     modes
         .iter()
         .find(|m| {

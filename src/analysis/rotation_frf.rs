@@ -22,14 +22,13 @@
 //!
 //! The fixed-frame response has the drive's frequency alone (the tyre is axisymmetric, so the
 //! ground-fixed system is time invariant); each harmonic's response is taken at its shifted
-//! rotating-frame frequency and mapped back. This is the forced response of the rotating ring
-//! to a harmonic load fixed in space of Huang & Soedel, "Effects of Coriolis acceleration on
-//! the free and forced in-plane vibrations of rotating rings on elastic foundation", J. Sound
-//! Vib. 115(2), 1987 (mode `n` of the rotating ring answers at `w +/- n Omega`, so a
-//! ground-fixed point sees the resonances at the fixed-frame frequencies `f_rot +/- n Omega /
-//! 2 pi`), written for any axisymmetric operator; Soedel, "Vibrations of Shells and Plates",
-//! 3rd ed., 2004, chapter on rotating structures, derives the same Coriolis terms for shells.
-//! The derivation above needs nothing of the ring but the commutation with `T(beta)`.
+//! rotating-frame frequency and mapped back, so a ground-fixed point sees the resonances at the
+//! fixed-frame frequencies `f_rot +/- n Omega / 2 pi` of [`super::rotation`]. Huang & Soedel,
+//! "Effects of Coriolis acceleration on the free and forced in-plane vibrations of rotating
+//! rings on elastic foundation", J. Sound Vib. 115(2), 1987, solve the free and forced rotating
+//! ring in the co-rotating frame, and Soedel, "Vibrations of Shells and Plates", 3rd ed., 2004,
+//! chapter on rotating structures, derives the Coriolis terms for shells; the derivation above
+//! needs nothing of the ring but the commutation with `T(beta)`.
 //! Outputs follow the same rule: an output that is a field value or an equivariant functional
 //! of the field (a displacement at a ground-fixed point along a ground-fixed direction, a
 //! cavity pressure there, the spindle force and moment vectors) is `o^T u_fix`. Terms of an
@@ -42,7 +41,8 @@
 //! +/- Omega / 2 pi`.
 //!
 //! On the cyclic path ([`super::system`]) harmonic `n` is one block in real form over its
-//! cosine and sine halves, with the quarter turn `J` ([`CyclicSymmetry::quarter_turn`]):
+//! cosine and sine halves, with the quarter turn `J`
+//! ([`crate::model::sector::CyclicSymmetry::quarter_turn`]):
 //! `Pi_{+n} = (I + j J) / 2` and `Pi_{-n} = (I - j J) / 2` on that block, and
 //!
 //! ```text
@@ -51,10 +51,10 @@
 //!
 //! (`n = 0`: `H_0(w)`; the Nyquist harmonic `2n = N`, a standing cosine, is taken half at
 //! each of `w +/- n Omega`). At `Omega = 0` the two halves add up to today's `H_n(w) f_n`. A
-//! rotating-frame frequency below zero is a physical one: the block matrices are real, so
-//! `H(-|w|) f = conj(H(|w|) conj(f))`, with the hysteretic `j H` taken with the sign of the
-//! frequency (the causal hysteretic model, `K (1 + j eta sign w)`; Inman, "Engineering
-//! Vibration", 4th ed., Sec. 2.6). The reduced basis holds the static responses of both
+//! rotating-frame frequency below zero is a physical one: the block matrices are real, and the
+//! FRF of a real system is `H(-w) = conj(H(w))`, so `H(-|w|) f = conj(H(|w|) conj(f))`; for the
+//! hysteretic `j H` this is the loss factor taken with the sign of the frequency,
+//! `K (1 + j eta sign w)`, the form whose impulse response is real. The reduced basis holds the static responses of both
 //! halves of every drive and response point (their quarter turns are added when the tyre
 //! spins, [`TyreSystem::build`]).
 //!
