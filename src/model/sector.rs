@@ -36,7 +36,7 @@
 
 use std::collections::HashMap;
 
-use faer::sparse::{SparseColMat, SymbolicSparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
 use super::matrices::{AcousticMatrices, SystemMatrices};
 use crate::assembly::{DofKind, DofMap};
@@ -220,55 +220,6 @@ pub struct CirculantBlocks {
 }
 
 impl CirculantBlocks {
-    fn from_triplets(
-        sectors: usize,
-        rows: usize,
-        cols: usize,
-        per_offset: HashMap<usize, Vec<Triplet<usize, usize, f64>>>,
-    ) -> Self {
-        // merged pattern: the union of the blocks' entries
-        let mut all: Vec<(usize, usize)> = per_offset
-            .values()
-            .flat_map(|t| t.iter().map(|e| (e.col, e.row)))
-            .collect();
-        all.sort_unstable();
-        all.dedup();
-        let mut col_ptr = vec![0usize; cols + 1];
-        let mut row_idx = Vec::with_capacity(all.len());
-        for &(c, r) in &all {
-            col_ptr[c + 1] += 1;
-            row_idx.push(r);
-        }
-        for c in 0..cols {
-            col_ptr[c + 1] += col_ptr[c];
-        }
-        let slot = |r: usize, c: usize| -> usize {
-            let lo = col_ptr[c];
-            lo + row_idx[lo..col_ptr[c + 1]]
-                .binary_search(&r)
-                .expect("entry in the merged pattern")
-        };
-        let mut blocks: Vec<(usize, Vec<f64>)> = per_offset
-            .into_iter()
-            .map(|(d, t)| {
-                let mut v = vec![0.0; row_idx.len()];
-                for e in &t {
-                    v[slot(e.row, e.col)] += e.val;
-                }
-                (d, v)
-            })
-            .collect();
-        blocks.sort_by_key(|(d, _)| *d);
-        CirculantBlocks {
-            sectors,
-            rows,
-            cols,
-            col_ptr,
-            row_idx,
-            blocks,
-        }
-    }
-
     /// The real form `A^_n` of harmonic `n` (module docs), with orthonormal expansions.
     pub fn harmonic(&self, n: usize) -> SparseColMat<usize, f64> {
         let alpha = std::f64::consts::TAU / self.sectors as f64;
@@ -317,6 +268,81 @@ impl CirculantBlocks {
         }
         let symbolic = SymbolicSparseColMat::new_checked(2 * r, 2 * c, col_ptr, None, row_idx);
         SparseColMat::new(symbolic, val)
+    }
+}
+
+/// One entry of a matrix's contribution to its circulant blocks ([`CirculantPlan`]).
+#[derive(Debug, Clone, Copy)]
+struct CirculantTarget {
+    /// Index into [`CirculantPlan::offsets`].
+    block: usize,
+    /// Position in the merged pattern.
+    slot: usize,
+    /// Rotation weight of the row component.
+    row_weight: f64,
+    /// Rotation weight of the column component.
+    col_weight: f64,
+}
+
+/// The circulant-block map of one sparsity pattern ([`CyclicSymmetry::circulant_plan`]).
+#[derive(Debug, Clone)]
+pub struct CirculantPlan {
+    sectors: usize,
+    rows: usize,
+    cols: usize,
+    /// Merged pattern (CSC) of all blocks.
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    /// The sector offsets `d` that have entries, ascending.
+    offsets: Vec<usize>,
+    /// The pattern the plan was made for.
+    input_shape: (usize, usize),
+    input_col_ptr: Vec<usize>,
+    input_row_idx: Vec<usize>,
+    /// Entry `k` of the input (CSC order) goes to `targets[entry_ptr[k]..entry_ptr[k + 1]]`.
+    entry_ptr: Vec<usize>,
+    targets: Vec<CirculantTarget>,
+}
+
+impl CirculantPlan {
+    /// Whether `a` has the sparsity pattern the plan was made for.
+    pub fn fits(&self, a: &SparseColMat<usize, f64>) -> bool {
+        let ar = a.as_ref();
+        (a.nrows(), a.ncols()) == self.input_shape
+            && ar.symbolic().col_ptr() == &self.input_col_ptr[..]
+            && (0..a.ncols()).all(|j| {
+                ar.row_idx_of_col_raw(j)
+                    == &self.input_row_idx[self.input_col_ptr[j]..self.input_col_ptr[j + 1]]
+            })
+    }
+
+    /// The circulant blocks of `a`, which must have the plan's pattern ([`Self::fits`]); the
+    /// same sums in the same order as a plan made for `a` itself.
+    pub fn blocks(&self, a: &SparseColMat<usize, f64>) -> CirculantBlocks {
+        assert!(
+            self.fits(a),
+            "circulant plan used on another sparsity pattern"
+        );
+        let nnz = self.row_idx.len();
+        let mut values: Vec<Vec<f64>> = vec![vec![0.0; nnz]; self.offsets.len()];
+        let ar = a.as_ref();
+        let mut k = 0;
+        for j in 0..a.ncols() {
+            for &v in ar.val_of_col(j) {
+                for t in &self.targets[self.entry_ptr[k]..self.entry_ptr[k + 1]] {
+                    values[t.block][t.slot] += t.row_weight * v * t.col_weight;
+                }
+                k += 1;
+            }
+        }
+        CirculantBlocks {
+            sectors: self.sectors,
+            rows: self.rows,
+            cols: self.cols,
+            col_ptr: self.col_ptr.clone(),
+            row_idx: self.row_idx.clone(),
+            blocks: self.offsets.iter().copied().zip(values).collect(),
+        }
     }
 }
 
@@ -461,7 +487,6 @@ impl CyclicSymmetry {
     }
 
     /// The circulant blocks of a matrix with `rows` x `cols` sides.
-    #[allow(clippy::needless_range_loop)] // 3x3 rotation algebra by component index
     pub fn circulant_blocks(
         &self,
         a: &SparseColMat<usize, f64>,
@@ -469,6 +494,21 @@ impl CyclicSymmetry {
         cols: Side,
         which: Rows,
     ) -> CirculantBlocks {
+        self.circulant_plan(a, rows, cols, which).blocks(a)
+    }
+
+    /// Where each entry of a matrix with `a`'s sparsity pattern goes in its circulant blocks
+    /// (the rotations into the masters' frames and the sector offsets, which depend on the
+    /// pattern only): [`CirculantPlan::blocks`] then maps any values on that pattern, e.g. the
+    /// tangent of every Newton iterate, without sorting triplets again.
+    #[allow(clippy::needless_range_loop)] // 3x3 rotation algebra by component index
+    pub fn circulant_plan(
+        &self,
+        a: &SparseColMat<usize, f64>,
+        rows: Side,
+        cols: Side,
+        which: Rows,
+    ) -> CirculantPlan {
         let n_sec = self.sectors;
         let alpha = self.sector_angle();
         let rotations: Vec<[[f64; 3]; 3]> = (0..n_sec)
@@ -499,32 +539,80 @@ impl CyclicSymmetry {
                 }
             }
         };
-        let mut per_offset: HashMap<usize, Vec<Triplet<usize, usize, f64>>> = HashMap::new();
+        // (offset d, harmonic row, harmonic column, row weight, column weight) per target, in
+        // the order of the matrix's entries
+        let mut raw: Vec<(usize, usize, usize, f64, f64)> = Vec::new();
+        let mut entry_ptr = vec![0usize];
         let (mut ri, mut cj) = (Vec::new(), Vec::new());
         let ar = a.as_ref();
         for j in 0..a.ncols() {
             let sj = expand(cols, j, &mut cj);
             // explicit zeros are kept: the blocks' pattern is the matrix's, whatever its values
             // (a Newton solve reuses one symbolic factorization)
-            for (&i, &v) in ar.row_idx_of_col_raw(j).iter().zip(ar.val_of_col(j)) {
+            for &i in ar.row_idx_of_col_raw(j) {
                 let si = expand(rows, i, &mut ri);
-                if which == Rows::MasterRowsOfFullModel && si != 0 {
-                    continue;
-                }
-                let d = (sj + n_sec - si) % n_sec;
-                let t = per_offset.entry(d).or_default();
-                for &(hi, wi) in &ri {
-                    for &(hj, wj) in &cj {
-                        t.push(Triplet::new(hi, hj, wi * v * wj));
+                if !(which == Rows::MasterRowsOfFullModel && si != 0) {
+                    let d = (sj + n_sec - si) % n_sec;
+                    for &(hi, wi) in &ri {
+                        for &(hj, wj) in &cj {
+                            raw.push((d, hi, hj, wi, wj));
+                        }
                     }
                 }
+                entry_ptr.push(raw.len());
             }
         }
         let size = |s: Side| match s {
             Side::Structural => self.structural_size(),
             Side::Pressure => self.pressure_size(),
         };
-        CirculantBlocks::from_triplets(n_sec, size(rows), size(cols), per_offset)
+        let (n_rows, n_cols) = (size(rows), size(cols));
+        // merged pattern: the union of the blocks' entries
+        let mut all: Vec<(usize, usize)> = raw.iter().map(|t| (t.2, t.1)).collect();
+        all.sort_unstable();
+        all.dedup();
+        let mut col_ptr = vec![0usize; n_cols + 1];
+        let mut row_idx = Vec::with_capacity(all.len());
+        for &(c, r) in &all {
+            col_ptr[c + 1] += 1;
+            row_idx.push(r);
+        }
+        for c in 0..n_cols {
+            col_ptr[c + 1] += col_ptr[c];
+        }
+        let mut offsets: Vec<usize> = raw.iter().map(|t| t.0).collect();
+        offsets.sort_unstable();
+        offsets.dedup();
+        let targets = raw
+            .iter()
+            .map(|&(d, r, c, wi, wj)| {
+                let lo = col_ptr[c];
+                CirculantTarget {
+                    block: offsets.binary_search(&d).expect("offset listed"),
+                    slot: lo
+                        + row_idx[lo..col_ptr[c + 1]]
+                            .binary_search(&r)
+                            .expect("entry in the merged pattern"),
+                    row_weight: wi,
+                    col_weight: wj,
+                }
+            })
+            .collect();
+        CirculantPlan {
+            sectors: n_sec,
+            rows: n_rows,
+            cols: n_cols,
+            col_ptr,
+            row_idx,
+            offsets,
+            input_shape: (a.nrows(), a.ncols()),
+            input_col_ptr: ar.symbolic().col_ptr().to_vec(),
+            input_row_idx: (0..a.ncols())
+                .flat_map(|j| ar.row_idx_of_col_raw(j).iter().copied())
+                .collect(),
+            entry_ptr,
+            targets,
+        }
     }
 
     /// `E^_n x^`: the full field (by full equation of `side`) of the real harmonic vector `x`.

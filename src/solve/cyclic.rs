@@ -14,7 +14,7 @@ use faer::sparse::SparseColMat;
 use crate::error::Result;
 use crate::geometry::Vec3;
 use crate::model::prestress::{self, Prestate, PrestressKind};
-use crate::model::sector::{CyclicSymmetry, Rows, Side};
+use crate::model::sector::{CirculantPlan, CyclicSymmetry, Rows, Side};
 use crate::model::structural::StructuralModel;
 use crate::solve::newton::{self, NewtonParams, NonlinearSystem};
 
@@ -44,6 +44,8 @@ struct HarmonicZeroInflation<'a> {
     states: Vec<crate::element::shell::ShellMeshState>,
     u: Vec<f64>,
     reference: f64,
+    /// The circulant map of the sector tangent's pattern (the same at every iterate).
+    plan: Option<CirculantPlan>,
 }
 
 impl NonlinearSystem for HarmonicZeroInflation<'_> {
@@ -58,7 +60,8 @@ impl NonlinearSystem for HarmonicZeroInflation<'_> {
         let (r, k) = self
             .model
             .residual_and_tangent(&self.states, &self.u, load_factor);
-        Ok((self.harmonic_zero_force(&r), self.harmonic_zero(&k)))
+        let force = self.harmonic_zero_force(&r);
+        Ok((force, self.harmonic_zero(&k)))
     }
 
     fn update(&mut self, dq: &[f64]) {
@@ -75,10 +78,20 @@ impl NonlinearSystem for HarmonicZeroInflation<'_> {
 }
 
 impl HarmonicZeroInflation<'_> {
-    /// `E^_0^T K E^_0` of the whole model from one sector's tangent.
-    fn harmonic_zero(&self, k: &SparseColMat<usize, f64>) -> SparseColMat<usize, f64> {
-        self.sym
-            .circulant_blocks(k, Side::Structural, Side::Structural, Rows::Sector)
+    /// `E^_0^T K E^_0` of the whole model from one sector's tangent (its circulant map made
+    /// once: the sector tangent keeps its pattern from one iterate to the next).
+    fn harmonic_zero(&mut self, k: &SparseColMat<usize, f64>) -> SparseColMat<usize, f64> {
+        if !self.plan.as_ref().is_some_and(|p| p.fits(k)) {
+            self.plan =
+                Some(
+                    self.sym
+                        .circulant_plan(k, Side::Structural, Side::Structural, Rows::Sector),
+                );
+        }
+        self.plan
+            .as_ref()
+            .expect("made above")
+            .blocks(k)
             .harmonic(0)
     }
 
@@ -136,6 +149,7 @@ pub fn inflate(
         states,
         u: zero,
         reference: 0.0,
+        plan: None,
     };
     let (r0, k0) = sector.residual_and_tangent(&problem.states, &problem.u, 1.0);
     let reference: f64 = problem
