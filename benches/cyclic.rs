@@ -1,11 +1,14 @@
 //! The cyclic-symmetry path against the 3-D path, side by side in one run (issue 11): the
-//! whole `modes` analysis (build, inflate, reduce, undamped and complex modes, identification)
-//! of the ring-only and the full default tyre, calibration, and a 600-point FRF of the full
-//! model. The 3-D full-model runs take 20-50 s each, so that group takes criterion's minimum
-//! of 10 samples and is opt-in (`TYRERING_BENCH_3D_FULL=1`).
+//! whole `modes` analysis (build, inflate, reduce, undamped and complex modes, exact modes
+//! where the path refines by default, identification) of the ring-only tyre (inflated, and
+//! uninflated as in the issue's table: `--set prestress.enabled=false`) and of the full
+//! default tyre (with and without exact modes), calibration, and a 600-point FRF of the full
+//! model (one drive, three responses). The 3-D full-model runs take 20-50 s each, so that
+//! group takes criterion's minimum of 10 samples and is opt-in (`TYRERING_BENCH_3D_FULL=1`).
 //!
 //! ```sh
 //! cargo bench --bench cyclic
+//! cargo bench --bench cyclic -- ring_only_80_modes_unstressed --warm-up-time 1 --measurement-time 5
 //! TYRERING_BENCH_3D_FULL=1 cargo bench --bench cyclic
 //! ```
 
@@ -36,9 +39,22 @@ fn benches(c: &mut Criterion) {
         g.bench_function(format!("ring_only_80_modes_{name}"), |b| {
             b.iter(|| modes_report(&cfg, Variant::RingOnly, 80, false).unwrap())
         });
+        let mut unstressed = cfg.clone();
+        unstressed.prestress.enabled = false;
+        g.bench_function(format!("ring_only_80_modes_unstressed_{name}"), |b| {
+            b.iter(|| modes_report(&unstressed, Variant::RingOnly, 80, false).unwrap())
+        });
         if solver == SolverChoice::Cyclic || full_3d {
             g.bench_function(format!("full_80_modes_damped_{name}"), |b| {
                 b.iter(|| modes_report(&cfg, Variant::Full, 80, true).unwrap())
+            });
+        }
+        if solver == SolverChoice::Cyclic {
+            // `--exact off`: the reduced model's values (the refinement's share of the job)
+            let mut reduced = cfg.clone();
+            reduced.exact_modes = Some(false);
+            g.bench_function(format!("full_80_modes_damped_exact_off_{name}"), |b| {
+                b.iter(|| modes_report(&reduced, Variant::Full, 80, true).unwrap())
             });
         }
     }

@@ -236,6 +236,18 @@ pub fn structural_modes_of(
     mass: &SparseColMat<usize, f64>,
     request: EigenRequest,
 ) -> Result<StructuralModes> {
+    structural_modes_like(tangent, mass, request, None)
+}
+
+/// [`structural_modes_of`] with the symbolic analysis of `template` where it fits the
+/// pencil's patterns ([`crate::solve::eigen::GeneralizedEigenSolver::new_like`]; the same
+/// modes).
+pub fn structural_modes_like(
+    tangent: &SparseColMat<usize, f64>,
+    mass: &SparseColMat<usize, f64>,
+    request: EigenRequest,
+    template: Option<&crate::solve::factor::SymmetricFactorization>,
+) -> Result<StructuralModes> {
     let _stage = crate::progress::stage(format!(
         "structural modes ({} DOFs, block Lanczos)",
         mass.nrows()
@@ -244,9 +256,13 @@ pub fn structural_modes_of(
     let kt = tangent;
     let (ks, a, anti_norm) = symmetric_split(tangent)?;
     let params = EigenParams::default();
-    let mut solver =
-        crate::solve::eigen::GeneralizedEigenSolver::new(ks.as_ref(), mass.as_ref(), params)
-            .map_err(|e| Error::Solve(format!("eigen solver: {e}")))?;
+    let mut solver = crate::solve::eigen::GeneralizedEigenSolver::new_like(
+        ks.as_ref(),
+        mass.as_ref(),
+        params,
+        template,
+    )
+    .map_err(|e| Error::Solve(format!("eigen solver: {e}")))?;
     let sol = solver
         .solve(request)
         .map_err(|e| Error::Solve(format!("eigen solver: {e}")))?;

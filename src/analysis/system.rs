@@ -35,7 +35,7 @@ use serde::Serialize;
 
 use super::modal::{
     basis_size, identify_with_part_energies, m_orthonormal_extension, part_energies, part_of_node,
-    rim_stations, spmm, spmv, structural_modes_of, symmetric_split, ModeId, StructuralModes,
+    rim_stations, spmm, spmv, structural_modes_like, symmetric_split, ModeId, StructuralModes,
 };
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
@@ -367,6 +367,7 @@ type BlockMode = (f64, usize, Option<(usize, usize)>, Vec<f64>);
 
 /// Reduces one block: structural modes of `request`, acoustic modes, static corrections of
 /// the `loads` (block structural unknowns x loads), projection.
+#[allow(clippy::too_many_arguments)]
 fn reduce_block(
     matrices: SystemMatrices,
     request: EigenRequest,
@@ -374,9 +375,10 @@ fn reduce_block(
     loads: Mat<f64>,
     order: &dyn Fn(&[f64]) -> usize,
     timing: &mut SystemTiming,
+    analysis: Option<&SymmetricFactorization>,
 ) -> Result<BlockReduction> {
     let t2 = Instant::now();
-    let structural = structural_modes_of(&matrices.tangent, &matrices.mass, request)?;
+    let structural = structural_modes_like(&matrices.tangent, &matrices.mass, request, analysis)?;
     timing.structural_modes_s += t2.elapsed().as_secs_f64();
     let t3 = Instant::now();
     let mut acoustic = match &matrices.cavity {
@@ -449,20 +451,42 @@ fn divisions(config: &Config, variant: Variant) -> Vec<usize> {
 /// The per-harmonic Lanczos request of the cyclic path: the eigenvalue below which the whole
 /// model has `target` modes (Sturm counts summed over the harmonics; each harmonic's real form
 /// already counts its double modes twice), and each harmonic's count below it.
-fn harmonic_threshold(harmonics: &[SystemMatrices], target: usize) -> Result<(f64, Vec<usize>)> {
+fn harmonic_threshold(
+    harmonics: &[SystemMatrices],
+    target: usize,
+) -> Result<(f64, Vec<usize>, Option<SymmetricFactorization>)> {
     let _stage = crate::progress::stage("harmonics: Sturm counts");
     use rayon::prelude::*;
     let symmetric: Vec<SparseColMat<usize, f64>> = harmonics
         .par_iter()
         .map(|h| symmetric_split(&h.tangent).map(|s| s.0))
         .collect::<Result<_>>()?;
+    let params = EigenParams::default();
+    // the doubled harmonics (n = 1 .. N/2 - 1) share one pattern: its symbolic analysis is
+    // done once, on n = 1 (any other pattern is analysed on its own)
+    let analysis = match (symmetric.get(1), harmonics.get(1)) {
+        (Some(ks), Some(h)) => Some(
+            SymmetricFactorization::for_pencil(
+                ks.as_ref().symbolic(),
+                h.mass.as_ref().symbolic(),
+                params.factor,
+            )
+            .map_err(|e| Error::Solve(format!("eigen solver: {e}")))?,
+        ),
+        _ => None,
+    };
     let solvers: Vec<std::sync::Mutex<GeneralizedEigenSolver<'_>>> = symmetric
         .par_iter()
         .zip(harmonics)
         .map(|(ks, h)| {
-            GeneralizedEigenSolver::new(ks.as_ref(), h.mass.as_ref(), EigenParams::default())
-                .map(std::sync::Mutex::new)
-                .map_err(|e| Error::Solve(format!("eigen solver: {e}")))
+            GeneralizedEigenSolver::new_like(
+                ks.as_ref(),
+                h.mass.as_ref(),
+                params,
+                analysis.as_ref(),
+            )
+            .map(std::sync::Mutex::new)
+            .map_err(|e| Error::Solve(format!("eigen solver: {e}")))
         })
         .collect::<Result<_>>()?;
     let count_one = |h: usize, lambda: f64| -> Result<usize> {
@@ -521,7 +545,7 @@ fn harmonic_threshold(harmonics: &[SystemMatrices], target: usize) -> Result<(f6
             c_lo = c_mid;
         }
     }
-    Ok((hi, c_hi))
+    Ok((hi, c_hi, analysis))
 }
 
 impl TyreSystem {
@@ -634,6 +658,7 @@ impl TyreSystem {
                     loads,
                     &order,
                     &mut timing,
+                    None,
                 )?;
                 (
                     vec![SystemBlock {
@@ -662,9 +687,9 @@ impl TyreSystem {
                 let harmonics: Vec<usize> = sym.harmonics().collect();
                 let matrices: Vec<SystemMatrices> =
                     harmonics.par_iter().map(|&n| ops.harmonic(n)).collect();
-                let (lambda, counts) = harmonic_threshold(&matrices, n_basis)?;
+                let (lambda, counts, analysis) = harmonic_threshold(&matrices, n_basis)?;
                 // the static corrections as full vectors, projected on each harmonic below
-                let full_loads: Vec<Vec<f64>> = options
+                let full_loads: Vec<(Vec<f64>, Vec<usize>)> = options
                     .static_corrections
                     .iter()
                     .map(|v| {
@@ -672,7 +697,10 @@ impl TyreSystem {
                         for &(i, a) in v {
                             f[i] += a;
                         }
-                        f
+                        let mut support: Vec<usize> = v.iter().map(|e| e.0).collect();
+                        support.sort_unstable();
+                        support.dedup();
+                        (f, support)
                     })
                     .collect();
                 timing.structural_modes_s += t2.elapsed().as_secs_f64();
@@ -691,17 +719,26 @@ impl TyreSystem {
                             sym.harmonic_size(n, Side::Structural),
                             full_loads.len(),
                         );
-                        for (j, f) in full_loads.iter().enumerate() {
-                            for (i, v) in
-                                sym.project(n, Side::Structural, f).into_iter().enumerate()
+                        for (j, (f, support)) in full_loads.iter().enumerate() {
+                            for (i, v) in sym
+                                .project_supported(n, Side::Structural, f, support)
+                                .into_iter()
+                                .enumerate()
                             {
                                 loads[(i, j)] = v;
                             }
                         }
                         let request = EigenRequest::below_hz(f_limit);
                         let mut t = SystemTiming::default();
-                        let (structural, acoustic, basis, reduced, matrices) =
-                            reduce_block(m, request, options, loads, &|_| n, &mut t)?;
+                        let (structural, acoustic, basis, reduced, matrices) = reduce_block(
+                            m,
+                            request,
+                            options,
+                            loads,
+                            &|_| n,
+                            &mut t,
+                            analysis.as_ref(),
+                        )?;
                         Ok(Some((
                             SystemBlock {
                                 harmonic: Some(n),
@@ -812,14 +849,28 @@ impl TyreSystem {
             }
         }
         match (self.blocks[block].harmonic, &self.cyclic) {
-            (Some(n), Some(sym)) => (
-                sym.project(n, Side::Structural, &s),
-                if nf > 0 {
-                    sym.project(n, Side::Pressure, &p)
-                } else {
-                    Vec::new()
-                },
-            ),
+            (Some(n), Some(sym)) => {
+                // the equations `v` touches, ascending: the projection visits only those
+                let mut support_s: Vec<usize> =
+                    v.iter().filter(|e| e.0 < ns).map(|e| e.0).collect();
+                let mut support_p: Vec<usize> = v
+                    .iter()
+                    .filter(|e| e.0 >= ns && e.0 - ns < nf)
+                    .map(|e| e.0 - ns)
+                    .collect();
+                for support in [&mut support_s, &mut support_p] {
+                    support.sort_unstable();
+                    support.dedup();
+                }
+                (
+                    sym.project_supported(n, Side::Structural, &s, &support_s),
+                    if nf > 0 {
+                        sym.project_supported(n, Side::Pressure, &p, &support_p)
+                    } else {
+                        Vec::new()
+                    },
+                )
+            }
             _ => (s, p),
         }
     }
@@ -1112,8 +1163,13 @@ impl TyreSystem {
             .filter(|&&b| self.exact_problems[b].get().is_none())
             .map(|&b| {
                 let sys = self.block_system(b, true)?;
-                let rows = sys.mass.nrows() - self.blocks[b].matrices.n_pressure();
-                let problem = QuadraticEigenproblem::new(sys, rows)?;
+                let block = &self.blocks[b];
+                let rows = sys.mass.nrows() - block.matrices.n_pressure();
+                let mut problem = QuadraticEigenproblem::new(sys, rows)?;
+                if block.multiplicity == 2 {
+                    // a doubled harmonic's real form: refined on its half-size complex form
+                    problem = problem.with_complex_form(rows / 2, block.matrices.n_pressure() / 2);
+                }
                 let _ = self.exact_problems[b].set(problem);
                 Ok(())
             })

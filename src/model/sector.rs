@@ -618,14 +618,30 @@ impl CyclicSymmetry {
     /// `E^_n x^`: the full field (by full equation of `side`) of the real harmonic vector `x`.
     pub fn expand(&self, n: usize, side: Side, x: &[f64], n_full: usize) -> Vec<f64> {
         let mut out = vec![0.0; n_full];
-        self.for_each_weight(n, side, n_full, |full, h, w| out[full] += w * x[h]);
+        self.for_each_weight(n, side, 0..n_full, |full, h, w| out[full] += w * x[h]);
         out
     }
 
     /// `E^_n^T f`: the harmonic part of a full vector `f` (orthonormal projection).
     pub fn project(&self, n: usize, side: Side, f: &[f64]) -> Vec<f64> {
         let mut out = vec![0.0; self.harmonic_size(n, side)];
-        self.for_each_weight(n, side, f.len(), |full, h, w| out[h] += w * f[full]);
+        self.for_each_weight(n, side, 0..f.len(), |full, h, w| out[h] += w * f[full]);
+        out
+    }
+
+    /// [`Self::project`] of a full vector `f` that vanishes outside the ascending equations
+    /// `support`: the same sums in the same order (a point force or a response point touches
+    /// a few of the model's equations).
+    pub fn project_supported(
+        &self,
+        n: usize,
+        side: Side,
+        f: &[f64],
+        support: &[usize],
+    ) -> Vec<f64> {
+        let mut out = vec![0.0; self.harmonic_size(n, side)];
+        let equations = support.iter().copied().filter(|&e| e < f.len());
+        self.for_each_weight(n, side, equations, |full, h, w| out[h] += w * f[full]);
         out
     }
 
@@ -635,7 +651,7 @@ impl CyclicSymmetry {
         &self,
         n: usize,
         side: Side,
-        n_full: usize,
+        equations: impl Iterator<Item = usize>,
         mut visit: impl FnMut(usize, usize, f64),
     ) {
         let doubled = is_doubled(n, self.sectors);
@@ -655,7 +671,7 @@ impl CyclicSymmetry {
         match side {
             Side::Structural => {
                 let m = self.structural_size();
-                for full in 0..n_full {
+                for full in equations {
                     let (k, s, c) = self.structural_image(full);
                     let (sn, cs) = phase[s];
                     let r = &rotations[s];
@@ -676,7 +692,8 @@ impl CyclicSymmetry {
             }
             Side::Pressure => {
                 let m = self.pressure_size();
-                for (full, im) in self.pressure.images.iter().enumerate().take(n_full) {
+                for full in equations.take_while(|&e| e < self.pressure.images.len()) {
+                    let im = &self.pressure.images[full];
                     let (sn, cs) = phase[im.sector];
                     visit(full, im.master, norm * cs);
                     if doubled {

@@ -197,7 +197,7 @@ pub struct SymmetricFactorization {
     /// Equilibration `S` (ones when disabled).
     scale: Vec<f64>,
     inputs: Vec<InputMap>,
-    symbolic: SymbolicCholesky<usize>,
+    symbolic: std::sync::Arc<SymbolicCholesky<usize>>,
     l_values: Vec<f64>,
     subdiag: Vec<f64>,
     perm_fwd: Vec<usize>,
@@ -354,7 +354,7 @@ impl SymmetricFactorization {
             diag_slot,
             scale: vec![1.0; n],
             inputs,
-            symbolic,
+            symbolic: std::sync::Arc::new(symbolic),
             l_values,
             subdiag: vec![0.0; n],
             perm_fwd: (0..n).collect(),
@@ -365,6 +365,54 @@ impl SymmetricFactorization {
             inertia: None,
             min_pivot_ratio: f64::NAN,
         })
+    }
+
+    /// A factorization with this one's symbolic analysis (union pattern, fill-reducing
+    /// ordering, supernodes, the inputs' slot maps; they depend on the patterns only) and no
+    /// values, with `params`: what [`Self::for_pencil`] returns for the same patterns, without
+    /// analysing them again. For
+    /// matrices of one pattern with other values (the harmonics of a cyclic model); a matrix
+    /// of another pattern is refused by the numeric factorization
+    /// ([`FactorError::PatternChanged`]), see [`Self::analysed_for`].
+    pub fn with_same_analysis(&self, params: FactorParams) -> Result<Self, FactorError> {
+        let n = self.n;
+        let symbolic = self.symbolic.clone();
+        let mem_req = StackReq::any_of(&[
+            symbolic.factorize_numeric_ldlt_scratch::<f64>(params.par, Default::default()),
+            symbolic
+                .factorize_numeric_intranode_lblt_scratch::<f64>(params.par, Default::default()),
+        ]);
+        let mem = MemBuffer::try_new(mem_req)
+            .map_err(|_| FactorError::Symbolic("out of memory for the workspace".into()))?;
+        Ok(SymmetricFactorization {
+            n,
+            params,
+            col_ptr: self.col_ptr.clone(),
+            row_idx: self.row_idx.clone(),
+            values: vec![0.0; self.row_idx.len()],
+            diag_slot: self.diag_slot.clone(),
+            scale: vec![1.0; n],
+            inputs: self.inputs.clone(),
+            l_values: vec![0.0; symbolic.len_val()],
+            symbolic,
+            subdiag: vec![0.0; n],
+            perm_fwd: (0..n).collect(),
+            perm_inv: (0..n).collect(),
+            pivot_rows: (0..n).collect(),
+            mem,
+            solve_mem: Vec::new(),
+            inertia: None,
+            min_pivot_ratio: f64::NAN,
+        })
+    }
+
+    /// Whether the factorization was analysed for exactly these input patterns (in order).
+    pub fn analysed_for(&self, patterns: &[SymbolicSparseColMatRef<'_, usize>]) -> bool {
+        patterns.len() == self.inputs.len()
+            && patterns
+                .iter()
+                .zip(&self.inputs)
+                .all(|(p, m)| m.matches(*p))
     }
 
     /// Dimension.

@@ -35,8 +35,8 @@
 
 use faer::linalg::solvers::SolveCore;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
-use faer::sparse::SparseColMat;
-use std::sync::Arc;
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use std::sync::{Arc, OnceLock};
 
 use faer::{c64, Conj, Mat};
 
@@ -89,12 +89,51 @@ pub struct ExactPair {
 /// [`Self::undamped`] gives the undamped problem (`H = C = 0`) on the same analysis.
 #[derive(Clone)]
 pub struct QuadraticEigenproblem {
-    system: Arc<PhysicalSystem>,
+    matrices: BlockMatrices,
     structural_rows: usize,
-    pattern: Arc<DynamicStiffnessPattern>,
-    symbolic: SymbolicLu<usize>,
+    /// The symbolic LU of the union pattern, analysed on first use (a block solved in its
+    /// complex form, [`Self::with_complex_form`], may never need its real form's).
+    symbolic: Arc<OnceLock<SymbolicLu<usize>>>,
     /// 1 (damped) or 0 (undamped): the factor on `H` and `C`.
     damping: f64,
+    /// The complex form of a harmonic block in real form ([`Self::with_complex_form`]).
+    complex_form: Option<Arc<ComplexForm>>,
+}
+
+/// The matrices `K, H, C, M` of a block and the union pattern of `T(s)`.
+#[derive(Clone)]
+enum BlockMatrices {
+    /// Real matrices (a 3-D model, or a harmonic's real form).
+    Real {
+        system: Arc<PhysicalSystem>,
+        /// Made on first use (a block refined on its complex form needs none).
+        pattern: Arc<OnceLock<DynamicStiffnessPattern>>,
+    },
+    /// Complex matrices (the complex form of a harmonic) with their entrywise magnitudes as
+    /// the real form counts them (`|Re| + |Im|`).
+    Complex(Arc<ComplexSystem>),
+}
+
+/// `K, H, C, M` (complex), `|K|, |H|, |C|, |M|` and the union pattern of `T(s)`.
+struct ComplexSystem {
+    matrices: [SparseColMat<usize, c64>; 4],
+    magnitudes: [SparseColMat<usize, f64>; 4],
+    symbolic: SymbolicSparseColMat<usize>,
+    /// Position in the union pattern of each matrix's entries (CSC order).
+    slots: [Vec<usize>; 4],
+}
+
+/// A harmonic block's complex form: `T^(s) = [P, Q; -Q, P]` over its cosine and sine halves
+/// (module docs of [`crate::model::sector`]) commutes with the quarter-wave shift
+/// `J [x_c; x_s] = [x_s; -x_c]`, so its eigenvectors split into those of `J`'s eigenvalue `+i`,
+/// `[a; i a]` with `(P + i Q) a = 0`, and of `-i`; both halves have the same eigenvalues (the
+/// double modes). `P + i Q` is half the size of the real form: its LU costs a third of the
+/// real form's, and one refinement gives both members of a double mode.
+struct ComplexForm {
+    problem: QuadraticEigenproblem,
+    /// Real-form index of each complex unknown's cosine part and of its sine part.
+    cosine: Vec<usize>,
+    sine: Vec<usize>,
 }
 
 /// `y += a A x` for a real sparse `A` and a complex `x`.
@@ -117,6 +156,144 @@ fn add_magnitude(y: &mut [f64], a: &SparseColMat<usize, f64>, x: &[c64], scale: 
             y[i] += v * aij.abs();
         }
     }
+}
+
+/// `y += a A x` for a complex sparse `A`.
+fn add_product_complex(y: &mut [c64], a: &SparseColMat<usize, c64>, x: &[c64], scale: c64) {
+    let ar = a.as_ref();
+    for (j, &xj) in x.iter().enumerate().take(a.ncols()) {
+        let v = scale * xj;
+        for (&i, &aij) in ar.row_idx_of_col_raw(j).iter().zip(ar.val_of_col(j)) {
+            y[i] += v * aij;
+        }
+    }
+}
+
+/// The complex form `P + i Q` of a real-form matrix `[P, Q; -Q, P]` whose unknown `k` is the
+/// cosine part of complex unknown `cosine.binary_search(k)` or the sine part of
+/// `sine.binary_search(k)` (both lists ascending), with the matrix of `|P| + |Q|`; `None` when
+/// the matrix is not of that form (its sine rows do not repeat its cosine rows to round-off).
+#[allow(clippy::type_complexity)]
+fn complex_form_of(
+    a: &SparseColMat<usize, f64>,
+    half_of: &[(usize, bool)],
+    cosine: &[usize],
+    sine: &[usize],
+) -> Option<(SparseColMat<usize, c64>, SparseColMat<usize, f64>)> {
+    let ar = a.as_ref();
+    let n = cosine.len();
+    let largest = ar.val().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let tolerance = 1e-13 * largest;
+    // the entries of real column `col` in the rows of one kind (`sine`), by complex row
+    // (ascending: the cosine and the sine unknowns are numbered in the real form's order)
+    let part = |col: usize, sine_rows: bool| {
+        ar.row_idx_of_col_raw(col)
+            .iter()
+            .zip(ar.val_of_col(col))
+            .filter(move |(&i, _)| half_of[i].1 == sine_rows)
+            .map(|(&i, &v)| (half_of[i].0, v))
+    };
+    // merges the real part `re` and the imaginary part `im` (`sign` times its values)
+    let merge = |re: &mut dyn Iterator<Item = (usize, f64)>,
+                 im: &mut dyn Iterator<Item = (usize, f64)>,
+                 sign: f64,
+                 out: &mut Vec<(usize, c64)>| {
+        out.clear();
+        let (mut x, mut y) = (re.next(), im.next());
+        loop {
+            match (x, y) {
+                (Some((i, v)), Some((k, w))) if i == k => {
+                    out.push((i, c64::new(v, sign * w)));
+                    x = re.next();
+                    y = im.next();
+                }
+                (Some((i, v)), Some((k, _))) if i < k => {
+                    out.push((i, c64::new(v, 0.0)));
+                    x = re.next();
+                }
+                (Some(_), Some((k, w))) | (None, Some((k, w))) => {
+                    out.push((k, c64::new(0.0, sign * w)));
+                    y = im.next();
+                }
+                (Some((i, v)), None) => {
+                    out.push((i, c64::new(v, 0.0)));
+                    x = re.next();
+                }
+                (None, None) => break,
+            }
+        }
+    };
+    let mut col_ptr = vec![0usize];
+    let (mut row_idx, mut values, mut magnitudes) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut upper, mut lower) = (Vec::new(), Vec::new());
+    for j in 0..n {
+        // cosine rows [P, Q]: P + i Q; sine rows [-Q, P]: the same
+        merge(
+            &mut part(cosine[j], false),
+            &mut part(sine[j], false),
+            1.0,
+            &mut upper,
+        );
+        merge(
+            &mut part(sine[j], true),
+            &mut part(cosine[j], true),
+            -1.0,
+            &mut lower,
+        );
+        if upper.len() != lower.len()
+            || upper
+                .iter()
+                .zip(&lower)
+                .any(|(u, l)| u.0 != l.0 || (u.1 - l.1).norm() > tolerance)
+        {
+            return None;
+        }
+        for (i, z) in &upper {
+            row_idx.push(*i);
+            values.push(*z);
+            magnitudes.push(z.re.abs() + z.im.abs());
+        }
+        col_ptr.push(row_idx.len());
+    }
+    let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    Some((
+        SparseColMat::new(symbolic.clone(), values),
+        SparseColMat::new(symbolic, magnitudes),
+    ))
+}
+
+/// The union pattern of `mats` and the diagonal, with each matrix's slots in it.
+fn union_pattern(
+    mats: [&SparseColMat<usize, c64>; 4],
+) -> (SymbolicSparseColMat<usize>, [Vec<usize>; 4]) {
+    let n = mats[0].ncols();
+    let mut col_ptr = vec![0usize];
+    let mut row_idx = Vec::new();
+    for j in 0..n {
+        let mut col: Vec<usize> = mats
+            .iter()
+            .flat_map(|m| m.as_ref().row_idx_of_col_raw(j).iter().copied())
+            .collect();
+        col.push(j);
+        col.sort_unstable();
+        col.dedup();
+        row_idx.extend_from_slice(&col);
+        col_ptr.push(row_idx.len());
+    }
+    let slots = mats.map(|m| {
+        let mut v = Vec::new();
+        for j in 0..n {
+            let (lo, hi) = (col_ptr[j], col_ptr[j + 1]);
+            for &i in m.as_ref().row_idx_of_col_raw(j) {
+                v.push(lo + row_idx[lo..hi].binary_search(&i).expect("in union"));
+            }
+        }
+        v
+    });
+    (
+        SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx),
+        slots,
+    )
 }
 
 /// The componentwise backward errors of `(s, x)` on `T(s) x = 0` (module docs), over the
@@ -197,60 +374,166 @@ impl QuadraticEigenproblem {
     /// structural (the rest pressure).
     pub fn new(system: impl Into<Arc<PhysicalSystem>>, structural_rows: usize) -> Result<Self> {
         let system = system.into();
-        let pattern = DynamicStiffnessPattern::new(&system)?;
-        let symbolic = SymbolicLu::try_new(pattern.symbolic.as_ref())
-            .map_err(|e| Error::Solve(format!("symbolic LU of the block failed: {e:?}")))?;
+        let n = system.mass.nrows();
+        let mats = [
+            &system.stiffness,
+            &system.hysteretic,
+            &system.viscous,
+            &system.mass,
+        ];
+        if mats.iter().any(|m| m.nrows() != n || m.ncols() != n) {
+            return Err(Error::Solve("system matrices differ in size".into()));
+        }
         Ok(QuadraticEigenproblem {
-            structural_rows: structural_rows.min(system.mass.nrows()),
-            system,
-            pattern: Arc::new(pattern),
-            symbolic,
+            structural_rows: structural_rows.min(n),
+            matrices: BlockMatrices::Real {
+                system,
+                pattern: Arc::new(OnceLock::new()),
+            },
+            symbolic: Arc::new(OnceLock::new()),
             damping: 1.0,
+            complex_form: None,
         })
+    }
+
+    /// The eigenproblem of a harmonic block in real form, `[structural cosine (m_s), structural
+    /// sine (m_s), pressure cosine (m_p), pressure sine (m_p)]` with `structural_half = m_s`
+    /// and `pressure_half = m_p`, also in its complex form ([`ComplexForm`]): estimates are
+    /// then refined on `P + i Q`, half the size. Unchanged (the real form only) when the
+    /// matrices are not of the real form `[P, Q; -Q, P]`.
+    pub fn with_complex_form(mut self, structural_half: usize, pressure_half: usize) -> Self {
+        let BlockMatrices::Real { system, .. } = &self.matrices else {
+            return self;
+        };
+        let (ms, mp) = (structural_half, pressure_half);
+        let n = ms + mp;
+        if 2 * n != system.mass.nrows() || 2 * ms != self.structural_rows {
+            return self;
+        }
+        let cosine: Vec<usize> = (0..ms).chain(2 * ms..2 * ms + mp).collect();
+        let sine: Vec<usize> = (ms..2 * ms).chain(2 * ms + mp..2 * n).collect();
+        let mut half_of = vec![(0, false); 2 * n];
+        for (k, (&c, &s)) in cosine.iter().zip(&sine).enumerate() {
+            half_of[c] = (k, false);
+            half_of[s] = (k, true);
+        }
+        let parts = [
+            &system.stiffness,
+            &system.hysteretic,
+            &system.viscous,
+            &system.mass,
+        ]
+        .map(|a| complex_form_of(a, &half_of, &cosine, &sine));
+        let [Some(k), Some(h), Some(c), Some(m)] = parts else {
+            return self;
+        };
+        let matrices = [k.0, h.0, c.0, m.0];
+        let magnitudes = [k.1, h.1, c.1, m.1];
+        let (symbolic, slots) =
+            union_pattern([&matrices[0], &matrices[1], &matrices[2], &matrices[3]]);
+        let problem = QuadraticEigenproblem {
+            matrices: BlockMatrices::Complex(Arc::new(ComplexSystem {
+                matrices,
+                magnitudes,
+                symbolic,
+                slots,
+            })),
+            structural_rows: ms,
+            symbolic: Arc::new(OnceLock::new()),
+            damping: self.damping,
+            complex_form: None,
+        };
+        self.complex_form = Some(Arc::new(ComplexForm {
+            problem,
+            cosine,
+            sine,
+        }));
+        self
     }
 
     /// The undamped problem `(K + s^2 M) x = 0` on the same symbolic analysis.
     pub fn undamped(&self) -> Self {
         QuadraticEigenproblem {
             damping: 0.0,
+            complex_form: self.complex_form.as_ref().map(|f| {
+                Arc::new(ComplexForm {
+                    problem: f.problem.undamped(),
+                    cosine: f.cosine.clone(),
+                    sine: f.sine.clone(),
+                })
+            }),
             ..self.clone()
         }
     }
 
     /// Unknowns of the block.
     pub fn size(&self) -> usize {
-        self.system.mass.nrows()
+        match &self.matrices {
+            BlockMatrices::Real { system, .. } => system.mass.nrows(),
+            BlockMatrices::Complex(c) => c.matrices[3].nrows(),
+        }
     }
 
     /// The sparse LU of `T(s)` (numeric, on the shared symbolic analysis).
     pub fn factor(&self, s: c64) -> Result<Lu<usize, c64>> {
         let d = self.damping;
-        let values = self.pattern.values_with(
-            &self.system,
-            [c64::new(1.0, 0.0), c64::new(0.0, d), s * d, s * s],
-        );
-        let t = SparseColMat::new(self.pattern.symbolic.clone(), values);
-        Lu::try_new_with_symbolic(self.symbolic.clone(), t.as_ref())
+        let coef = [c64::new(1.0, 0.0), c64::new(0.0, d), s * d, s * s];
+        let (symbolic, values) = match &self.matrices {
+            BlockMatrices::Real { system, pattern } => {
+                if pattern.get().is_none() {
+                    let _ = pattern.set(DynamicStiffnessPattern::new(system)?);
+                }
+                let pattern = pattern.get().expect("set above");
+                (&pattern.symbolic, pattern.values_with(system, coef))
+            }
+            BlockMatrices::Complex(c) => {
+                let mut v = vec![c64::new(0.0, 0.0); c.symbolic.row_idx().len()];
+                for ((m, slots), a) in c.matrices.iter().zip(&c.slots).zip(coef) {
+                    let mut k = 0;
+                    for j in 0..m.ncols() {
+                        for &x in m.as_ref().val_of_col(j) {
+                            v[slots[k]] += a * x;
+                            k += 1;
+                        }
+                    }
+                }
+                (&c.symbolic, v)
+            }
+        };
+        let analysed = match self.symbolic.get() {
+            Some(a) => a.clone(),
+            None => {
+                let a = SymbolicLu::try_new(symbolic.as_ref())
+                    .map_err(|e| Error::Solve(format!("symbolic LU of the block failed: {e:?}")))?;
+                let _ = self.symbolic.set(a.clone());
+                a
+            }
+        };
+        let t = SparseColMat::new(symbolic.clone(), values);
+        Lu::try_new_with_symbolic(analysed, t.as_ref())
             .map_err(|e| Error::Solve(format!("T(s) singular at s = {s}: {e:?}")))
     }
 
     /// `T(s) x`.
     pub fn apply(&self, s: c64, x: &[c64]) -> Vec<c64> {
-        let sys = &self.system;
-        let mut y = vec![c64::new(0.0, 0.0); x.len()];
-        add_product(&mut y, &sys.stiffness, x, c64::new(1.0, 0.0));
-        add_product(&mut y, &sys.mass, x, s * s);
-        if self.damping != 0.0 {
-            add_product(&mut y, &sys.hysteretic, x, c64::new(0.0, self.damping));
-            add_product(&mut y, &sys.viscous, x, s * self.damping);
-        }
-        y
+        let p = self.products(x);
+        let (j, sd, s2) = (c64::new(0.0, self.damping), s * self.damping, s * s);
+        (0..x.len())
+            .map(|i| p[0][i] + p[1][i] * j + p[2][i] * sd + p[3][i] * s2)
+            .collect()
     }
 
     /// The componentwise backward errors (structural rows, pressure rows) of `(s, x)`
     /// ([`backward_error`]).
     pub fn backward_error(&self, s: c64, x: &[c64]) -> [f64; 2] {
-        backward_error_with(&self.system, self.structural_rows, s, x, self.damping)
+        match &self.matrices {
+            BlockMatrices::Real { system, .. } => {
+                backward_error_with(system, self.structural_rows, s, x, self.damping)
+            }
+            BlockMatrices::Complex(_) => {
+                self.grouped_ratio(&self.apply(s, x), &self.magnitudes(x), s)
+            }
+        }
     }
 
     /// Refines the estimate `(s0, x0)` (module docs).
@@ -272,6 +555,11 @@ impl QuadraticEigenproblem {
         if !s0.re.is_finite() || !s0.im.is_finite() {
             return Err(Error::Solve("refinement: non-finite start".into()));
         }
+        if let Some(form) = &self.complex_form {
+            if let Some(pairs) = self.refine_in_complex_form(form, s0, starts, params)? {
+                return Ok(pairs);
+            }
+        }
         let lu = self.factor(s0)?;
         starts
             .iter()
@@ -279,20 +567,76 @@ impl QuadraticEigenproblem {
             .collect()
     }
 
+    /// [`Self::refine_cluster`] on the complex form `P + i Q` ([`ComplexForm`]): one or the
+    /// two members of one double mode. The start is the `+i` part `a = (x_c - i x_s) / 2` of
+    /// the member that has the most of it; the refined `[a; i a]` (real-form layout) is given
+    /// to every member, with its backward error on the real form (the same as on `P + i Q`
+    /// with `|P| + |Q|`: every real-form row repeats a complex row). `None` (refine on the real
+    /// form) for larger clusters or a start almost without a `+i` part.
+    fn refine_in_complex_form(
+        &self,
+        form: &ComplexForm,
+        s0: c64,
+        starts: &[Vec<c64>],
+        params: &RefineParams,
+    ) -> Result<Option<Vec<ExactPair>>> {
+        if starts.is_empty() || starts.len() > 2 || starts.iter().any(|x| x.len() != self.size()) {
+            return Ok(None);
+        }
+        let half = |x: &[c64]| -> Vec<c64> {
+            form.cosine
+                .iter()
+                .zip(&form.sine)
+                .map(|(&c, &s)| (x[c] - c64::new(0.0, 1.0) * x[s]) * 0.5)
+                .collect()
+        };
+        let norm = |x: &[c64]| x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        // the member with the largest share of `+i` part (at most 1/sqrt 2 of its norm)
+        let (share, a) = starts
+            .iter()
+            .map(|x| {
+                let a = half(x);
+                (norm(&a) / norm(x).max(f64::MIN_POSITIVE), a)
+            })
+            .max_by(|p, q| p.0.total_cmp(&q.0))
+            .expect("a start");
+        if !(share >= 0.1) {
+            return Ok(None);
+        }
+        let pair = form
+            .problem
+            .refine_cluster(s0, &[a], params)?
+            .pop()
+            .expect("one pair per start");
+        let mut x = vec![c64::new(0.0, 0.0); self.size()];
+        for ((&c, &s), v) in form.cosine.iter().zip(&form.sine).zip(&pair.vector) {
+            x[c] = *v;
+            x[s] = c64::new(0.0, 1.0) * v;
+        }
+        let exact = ExactPair {
+            backward_error: self.backward_error(pair.eigenvalue, &x),
+            vector: x,
+            ..pair
+        };
+        Ok(Some(vec![exact; starts.len()]))
+    }
+
     /// `[|K||x|, |H||x|, |C||x|, |M||x|]`.
     fn magnitudes(&self, x: &[c64]) -> [Vec<f64>; 4] {
-        let sys = &self.system;
         let m = |a: &SparseColMat<usize, f64>| {
             let mut y = vec![0.0; x.len()];
             add_magnitude(&mut y, a, x, 1.0);
             y
         };
-        [
-            m(&sys.stiffness),
-            m(&sys.hysteretic),
-            m(&sys.viscous),
-            m(&sys.mass),
-        ]
+        match &self.matrices {
+            BlockMatrices::Real { system: sys, .. } => [
+                m(&sys.stiffness),
+                m(&sys.hysteretic),
+                m(&sys.viscous),
+                m(&sys.mass),
+            ],
+            BlockMatrices::Complex(c) => c.magnitudes.each_ref().map(m),
+        }
     }
 
     /// The row groups' `|r| / | |K||x| + d|H||x| + d|s||C||x| + |s|^2|M||x| |` from stored
@@ -318,28 +662,25 @@ impl QuadraticEigenproblem {
 
     /// `[K x, H x, C x, M x]` (H and C empty when undamped).
     fn products(&self, x: &[c64]) -> [Vec<c64>; 4] {
-        let sys = &self.system;
         let one = c64::new(1.0, 0.0);
-        let product = |a: &SparseColMat<usize, f64>| {
-            let mut y = vec![c64::new(0.0, 0.0); x.len()];
-            add_product(&mut y, a, x, one);
-            y
-        };
         let empty = || vec![c64::new(0.0, 0.0); x.len()];
         let damped = self.damping != 0.0;
+        let product = |k: usize| {
+            let mut y = empty();
+            match &self.matrices {
+                BlockMatrices::Real { system: sys, .. } => {
+                    let a = [&sys.stiffness, &sys.hysteretic, &sys.viscous, &sys.mass][k];
+                    add_product(&mut y, a, x, one);
+                }
+                BlockMatrices::Complex(c) => add_product_complex(&mut y, &c.matrices[k], x, one),
+            }
+            y
+        };
         [
-            product(&sys.stiffness),
-            if damped {
-                product(&sys.hysteretic)
-            } else {
-                empty()
-            },
-            if damped {
-                product(&sys.viscous)
-            } else {
-                empty()
-            },
-            product(&sys.mass),
+            product(0),
+            if damped { product(1) } else { empty() },
+            if damped { product(2) } else { empty() },
+            product(3),
         ]
     }
 

@@ -646,6 +646,19 @@ impl<'a> GeneralizedEigenSolver<'a> {
         m: SparseColMatRef<'a, usize, f64>,
         params: EigenParams,
     ) -> Result<Self, EigenError> {
+        Self::new_like(k, m, params, None)
+    }
+
+    /// [`Self::new`], taking the symbolic analysis of `template` where `template` was
+    /// analysed for the same patterns of `K` and `M`
+    /// ([`SymmetricFactorization::with_same_analysis`]): the same solver, without analysing
+    /// the pattern again (the harmonics of a cyclic model share one pattern).
+    pub fn new_like(
+        k: SparseColMatRef<'a, usize, f64>,
+        m: SparseColMatRef<'a, usize, f64>,
+        params: EigenParams,
+        template: Option<&SymmetricFactorization>,
+    ) -> Result<Self, EigenError> {
         if params.block_size > MAX_BLOCK {
             return Err(EigenError::InvalidRequest(format!(
                 "block_size = {} must be 0 (automatic) or in 1..={MAX_BLOCK}",
@@ -705,7 +718,12 @@ impl<'a> GeneralizedEigenSolver<'a> {
             .fold(f64::INFINITY, f64::min);
         let one_hz = hz_to_lambda(1.0);
         let default_shift = -(one_hz.min(1e-4 * ratio));
-        let factor = SymmetricFactorization::for_pencil(k.symbolic(), m.symbolic(), params.factor)?;
+        let factor = match template {
+            Some(t) if t.analysed_for(&[k.symbolic(), m.symbolic()]) => {
+                t.with_same_analysis(params.factor)?
+            }
+            _ => SymmetricFactorization::for_pencil(k.symbolic(), m.symbolic(), params.factor)?,
+        };
         Ok(GeneralizedEigenSolver {
             k,
             m,
@@ -745,6 +763,11 @@ impl<'a> GeneralizedEigenSolver<'a> {
     /// The default initial shift (see the [module documentation](self)).
     pub fn default_shift(&self) -> f64 {
         self.default_shift
+    }
+
+    /// The factorization (its symbolic analysis, for [`Self::new_like`]).
+    pub fn analysis(&self) -> &SymmetricFactorization {
+        &self.factor
     }
 
     /// The factorization of `K - sigma M` at the last shift (for reuse, e.g. static solves at
