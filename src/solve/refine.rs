@@ -33,8 +33,11 @@
 //! right-hand sides", Numer. Math. 6): `|T(s) x| / | |K||x| + |H||x| + |s||C||x| + |s|^2|M||x| |`,
 //! measured apart over the structural and the pressure rows (their units differ).
 
-use faer::linalg::solvers::SolveCore;
-use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::lu::{
+    factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu, SymbolicLu,
+};
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use std::sync::{Arc, OnceLock};
 
@@ -93,7 +96,7 @@ pub struct QuadraticEigenproblem {
     structural_rows: usize,
     /// The symbolic LU of the union pattern, analysed on first use (a block solved in its
     /// complex form, [`Self::with_complex_form`], may never need its real form's).
-    symbolic: Arc<OnceLock<SymbolicLu<usize>>>,
+    symbolic: Arc<OnceLock<Arc<SymbolicLu<usize>>>>,
     /// 1 (damped) or 0 (undamped): the factor on `H` and `C`.
     damping: f64,
     /// The complex form of a harmonic block in real form ([`Self::with_complex_form`]).
@@ -114,6 +117,46 @@ enum BlockMatrices {
     Complex(Arc<ComplexSystem>),
 }
 
+impl ComplexSystem {
+    /// The sparsity pattern of one of the matrices.
+    fn symbolic_of(&self, a: &SparseColMat<usize, c64>) -> SymbolicSparseColMat<usize> {
+        let ar = a.as_ref();
+        let n = a.ncols();
+        SymbolicSparseColMat::new_checked(
+            a.nrows(),
+            n,
+            ar.symbolic().col_ptr().to_vec(),
+            None,
+            (0..n)
+                .flat_map(|j| ar.row_idx_of_col_raw(j).iter().copied())
+                .collect(),
+        )
+    }
+}
+
+/// A numeric sparse LU of `T(s)` on its block's symbolic analysis.
+pub struct BlockLu {
+    symbolic: Arc<SymbolicLu<usize>>,
+    numeric: NumericLu<usize, c64>,
+}
+
+impl BlockLu {
+    /// `rhs <- T(s)^-1 rhs`.
+    pub fn solve_in_place(&self, rhs: faer::MatMut<'_, c64>) {
+        let par = faer::get_global_parallelism();
+        let mut mem = MemBuffer::new(
+            self.symbolic
+                .solve_in_place_scratch::<c64>(rhs.ncols(), par),
+        );
+        LuRef::new_unchecked(&self.symbolic, &self.numeric).solve_in_place_with_conj(
+            Conj::No,
+            rhs,
+            par,
+            MemStack::new(&mut mem),
+        );
+    }
+}
+
 /// `K, H, C, M` (complex), `|K|, |H|, |C|, |M|` and the union pattern of `T(s)`.
 struct ComplexSystem {
     matrices: [SparseColMat<usize, c64>; 4],
@@ -126,11 +169,17 @@ struct ComplexSystem {
 /// A harmonic block's complex form: `T^(s) = [P, Q; -Q, P]` over its cosine and sine halves
 /// (module docs of [`crate::model::sector`]) commutes with the quarter-wave shift
 /// `J [x_c; x_s] = [x_s; -x_c]`, so its eigenvectors split into those of `J`'s eigenvalue `+i`,
-/// `[a; i a]` with `(P + i Q) a = 0`, and of `-i`; both halves have the same eigenvalues (the
-/// double modes). `P + i Q` is half the size of the real form: its LU costs a third of the
-/// real form's, and one refinement gives both members of a double mode.
+/// `[a; i a]` with `(P + i Q) a = 0`, and of `-i`, `[b; -i b]` with `(P - i Q) b = 0`: the
+/// `+n` and `-n` travelling waves of the double mode. Each is half the size of the real form
+/// (its LU costs about a third of the real form's).
 struct ComplexForm {
+    /// `P + i Q` (the `+i` eigenspace of `J`, eigenvectors `[a; i a]`).
     problem: QuadraticEigenproblem,
+    /// `P - i Q` (the `-i` eigenspace, `[b; -i b]`): its matrices are the conjugates of
+    /// `problem`'s (`P`, `Q` real). Its eigenvalues are `problem`'s for the undamped problem
+    /// (`T_-n = conj T_n` there), but they split from them where the damped equations are
+    /// not mirror-symmetric (the forward and backward waves of a spinning tyre).
+    minus: QuadraticEigenproblem,
     /// Real-form index of each complex unknown's cosine part and of its sine part.
     cosine: Vec<usize>,
     sine: Vec<usize>,
@@ -443,8 +492,29 @@ impl QuadraticEigenproblem {
             damping: self.damping,
             complex_form: None,
         };
+        let BlockMatrices::Complex(plus) = &problem.matrices else {
+            unreachable!("made complex above")
+        };
+        let conjugate = |a: &SparseColMat<usize, c64>| {
+            SparseColMat::new(
+                plus.symbolic_of(a),
+                a.val().iter().map(|z| z.conj()).collect(),
+            )
+        };
+        let minus = QuadraticEigenproblem {
+            matrices: BlockMatrices::Complex(Arc::new(ComplexSystem {
+                matrices: plus.matrices.each_ref().map(conjugate),
+                magnitudes: plus.magnitudes.clone(),
+                symbolic: plus.symbolic.clone(),
+                slots: plus.slots.clone(),
+            })),
+            // the same pattern: one symbolic analysis for both
+            symbolic: problem.symbolic.clone(),
+            ..problem.clone()
+        };
         self.complex_form = Some(Arc::new(ComplexForm {
             problem,
+            minus,
             cosine,
             sine,
         }));
@@ -458,6 +528,7 @@ impl QuadraticEigenproblem {
             complex_form: self.complex_form.as_ref().map(|f| {
                 Arc::new(ComplexForm {
                     problem: f.problem.undamped(),
+                    minus: f.minus.undamped(),
                     cosine: f.cosine.clone(),
                     sine: f.sine.clone(),
                 })
@@ -475,7 +546,7 @@ impl QuadraticEigenproblem {
     }
 
     /// The sparse LU of `T(s)` (numeric, on the shared symbolic analysis).
-    pub fn factor(&self, s: c64) -> Result<Lu<usize, c64>> {
+    pub fn factor(&self, s: c64) -> Result<BlockLu> {
         let d = self.damping;
         let coef = [c64::new(1.0, 0.0), c64::new(0.0, d), s * d, s * s];
         let (symbolic, values) = match &self.matrices {
@@ -503,15 +574,46 @@ impl QuadraticEigenproblem {
         let analysed = match self.symbolic.get() {
             Some(a) => a.clone(),
             None => {
-                let a = SymbolicLu::try_new(symbolic.as_ref())
-                    .map_err(|e| Error::Solve(format!("symbolic LU of the block failed: {e:?}")))?;
+                // faer's automatic choice takes its simplicial LU for the complex form (about
+                // 600 unknowns), whose column-by-column reach searches cost more than the
+                // supernodal kernels on these dense-ish harmonic patterns
+                let threshold = match self.matrices {
+                    BlockMatrices::Real { .. } => SupernodalThreshold::AUTO,
+                    BlockMatrices::Complex(_) => SupernodalThreshold::FORCE_SUPERNODAL,
+                };
+                let a = factorize_symbolic_lu(
+                    symbolic.as_ref(),
+                    LuSymbolicParams {
+                        supernodal_flop_ratio_threshold: threshold,
+                        ..Default::default()
+                    },
+                )
+                .map_err(|e| Error::Solve(format!("symbolic LU of the block failed: {e:?}")))?;
+                let a = Arc::new(a);
                 let _ = self.symbolic.set(a.clone());
                 a
             }
         };
         let t = SparseColMat::new(symbolic.clone(), values);
-        Lu::try_new_with_symbolic(analysed, t.as_ref())
-            .map_err(|e| Error::Solve(format!("T(s) singular at s = {s}: {e:?}")))
+        let par = faer::get_global_parallelism();
+        let mut numeric = NumericLu::new();
+        let mut mem = MemBuffer::try_new(
+            analysed.factorize_numeric_lu_scratch::<c64>(par, Default::default()),
+        )
+        .map_err(|_| Error::Solve("out of memory for the LU workspace".into()))?;
+        analysed
+            .factorize_numeric_lu(
+                &mut numeric,
+                t.as_ref(),
+                par,
+                MemStack::new(&mut mem),
+                Default::default(),
+            )
+            .map_err(|e| Error::Solve(format!("T(s) singular at s = {s}: {e:?}")))?;
+        Ok(BlockLu {
+            symbolic: analysed,
+            numeric,
+        })
     }
 
     /// `T(s) x`.
@@ -567,12 +669,15 @@ impl QuadraticEigenproblem {
             .collect()
     }
 
-    /// [`Self::refine_cluster`] on the complex form `P + i Q` ([`ComplexForm`]): one or the
-    /// two members of one double mode. The start is the `+i` part `a = (x_c - i x_s) / 2` of
-    /// the member that has the most of it; the refined `[a; i a]` (real-form layout) is given
-    /// to every member, with its backward error on the real form (the same as on `P + i Q`
-    /// with `|P| + |Q|`: every real-form row repeats a complex row). `None` (refine on the real
-    /// form) for larger clusters or a start almost without a `+i` part.
+    /// [`Self::refine_cluster`] on the complex form ([`ComplexForm`]): one or the two members
+    /// of one double mode. A start `x` splits into its `+i` part `a = (x_c - i x_s) / 2` and
+    /// its `-i` part `b = (x_c + i x_s) / 2`; each member goes to the eigenspace that holds
+    /// most of it (where the real-form iteration from `x` converges; the undamped problem's
+    /// two halves have the same eigenvalues, so there every member takes `+i`), refined once
+    /// per eigenspace from the member with the largest share of it. The refined `[a; i a]` or
+    /// `[b; -i b]` (real-form layout) comes with its backward error on the real form (the
+    /// same as on the half with `|P| + |Q|`: every real-form row repeats a complex row).
+    /// `None` (refine on the real form) for larger clusters.
     fn refine_in_complex_form(
         &self,
         form: &ComplexForm,
@@ -583,42 +688,64 @@ impl QuadraticEigenproblem {
         if starts.is_empty() || starts.len() > 2 || starts.iter().any(|x| x.len() != self.size()) {
             return Ok(None);
         }
-        let half = |x: &[c64]| -> Vec<c64> {
-            form.cosine
-                .iter()
-                .zip(&form.sine)
-                .map(|(&c, &s)| (x[c] - c64::new(0.0, 1.0) * x[s]) * 0.5)
-                .collect()
-        };
+        let i = c64::new(0.0, 1.0);
+        // (share of the +i part, +i part, share of the -i part, -i part)
         let norm = |x: &[c64]| x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
-        // the member with the largest share of `+i` part (at most 1/sqrt 2 of its norm)
-        let (share, a) = starts
+        let parts: Vec<(f64, Vec<c64>, f64, Vec<c64>)> = starts
             .iter()
             .map(|x| {
-                let a = half(x);
-                (norm(&a) / norm(x).max(f64::MIN_POSITIVE), a)
+                let (mut a, mut b) = (Vec::new(), Vec::new());
+                for (&c, &s) in form.cosine.iter().zip(&form.sine) {
+                    a.push((x[c] - i * x[s]) * 0.5);
+                    b.push((x[c] + i * x[s]) * 0.5);
+                }
+                let n = norm(x).max(f64::MIN_POSITIVE);
+                (norm(&a) / n, a, norm(&b) / n, b)
             })
-            .max_by(|p, q| p.0.total_cmp(&q.0))
-            .expect("a start");
-        if !(share >= 0.1) {
-            return Ok(None);
+            .collect();
+        let undamped = self.damping == 0.0;
+        // true: the member goes to the -i eigenspace
+        let to_minus: Vec<bool> = parts.iter().map(|p| !undamped && p.2 > p.0).collect();
+        let mut solved: [Option<ExactPair>; 2] = [None, None];
+        for (space, slot) in solved.iter_mut().enumerate() {
+            let minus = space == 1;
+            let Some((k, _)) = parts
+                .iter()
+                .enumerate()
+                .filter(|(k, _)| to_minus[*k] == minus)
+                .max_by(|p, q| {
+                    let share = |x: &(f64, Vec<c64>, f64, Vec<c64>)| if minus { x.2 } else { x.0 };
+                    share(p.1).total_cmp(&share(q.1))
+                })
+            else {
+                continue;
+            };
+            let (problem, start, sign) = if minus {
+                (&form.minus, parts[k].3.clone(), -i)
+            } else {
+                (&form.problem, parts[k].1.clone(), i)
+            };
+            let pair = problem
+                .refine_cluster(s0, &[start], params)?
+                .pop()
+                .expect("one pair per start");
+            let mut x = vec![c64::new(0.0, 0.0); self.size()];
+            for ((&c, &s), v) in form.cosine.iter().zip(&form.sine).zip(&pair.vector) {
+                x[c] = *v;
+                x[s] = sign * v;
+            }
+            *slot = Some(ExactPair {
+                backward_error: self.backward_error(pair.eigenvalue, &x),
+                vector: x,
+                ..pair
+            });
         }
-        let pair = form
-            .problem
-            .refine_cluster(s0, &[a], params)?
-            .pop()
-            .expect("one pair per start");
-        let mut x = vec![c64::new(0.0, 0.0); self.size()];
-        for ((&c, &s), v) in form.cosine.iter().zip(&form.sine).zip(&pair.vector) {
-            x[c] = *v;
-            x[s] = c64::new(0.0, 1.0) * v;
-        }
-        let exact = ExactPair {
-            backward_error: self.backward_error(pair.eigenvalue, &x),
-            vector: x,
-            ..pair
-        };
-        Ok(Some(vec![exact; starts.len()]))
+        Ok(Some(
+            to_minus
+                .iter()
+                .map(|&m| solved[usize::from(m)].clone().expect("refined above"))
+                .collect(),
+        ))
     }
 
     /// `[|K||x|, |H||x|, |C||x|, |M||x|]`.
@@ -702,7 +829,7 @@ impl QuadraticEigenproblem {
 
     fn iterate(
         &self,
-        shared: &Lu<usize, c64>,
+        shared: &BlockLu,
         x0: &[c64],
         s0: c64,
         params: &RefineParams,
@@ -722,7 +849,7 @@ impl QuadraticEigenproblem {
         let w: Vec<c64> = x0.iter().map(|v| v / (norm0 * norm0)).collect();
         let mut x = x0.to_vec();
         let (mut s, mut r) = self.step_values(&x, &self.products(&x), s0);
-        let mut own: Option<Lu<usize, c64>> = None;
+        let mut own: Option<BlockLu> = None;
         let mut magnitudes = self.magnitudes(&x);
         let mut error = self.backward_error(s, &x);
         let mut history = vec![error[0].max(error[1])];
@@ -736,7 +863,7 @@ impl QuadraticEigenproblem {
             }
             let lu = own.as_ref().unwrap_or(shared);
             let mut d = Mat::<c64>::from_fn(n, 1, |i, _| r[i]);
-            lu.solve_in_place_with_conj(Conj::No, d.as_mut());
+            lu.solve_in_place(d.as_mut());
             for (i, xi) in x.iter_mut().enumerate() {
                 *xi -= d[(i, 0)];
             }
