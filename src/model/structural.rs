@@ -566,18 +566,7 @@ impl StructuralModel {
                 &mut v,
                 &mut f_int,
             );
-            if self.pressure != 0.0 && !p.pressure_elements.is_empty() {
-                p.assembly.add_pressure(
-                    st,
-                    load_factor * self.pressure,
-                    p.pressure_surface,
-                    Some(&p.pressure_elements),
-                    &self.plan,
-                    p.first_block,
-                    &mut v,
-                    &mut f_ext,
-                );
-            }
+            self.add_inflation_pressure(p, st, load_factor, &mut v, &mut f_ext);
         }
         // linear springs: f = K_s u
         for (k, l) in self.links.iter().enumerate() {
@@ -627,6 +616,31 @@ impl StructuralModel {
         (r, self.pattern.to_faer(v))
     }
 
+    /// Adds part `p`'s follower-pressure load `lambda p` on its loaded elements (at the state
+    /// `st`): its stiffness `K_p` into `v` (pattern values) and its force into `f`
+    /// (Schweizerhof & Ramm 1984, [`crate::element::shell::PressureSurface`]).
+    fn add_inflation_pressure(
+        &self,
+        p: &ShellPart,
+        st: &ShellMeshState,
+        load_factor: f64,
+        v: &mut [f64],
+        f: &mut [f64],
+    ) {
+        if self.pressure != 0.0 && !p.pressure_elements.is_empty() {
+            p.assembly.add_pressure(
+                st,
+                load_factor * self.pressure,
+                p.pressure_surface,
+                Some(&p.pressure_elements),
+                &self.plan,
+                p.first_block,
+                v,
+                f,
+            );
+        }
+    }
+
     /// The follower-pressure load stiffness `K_p = -df_p/du` alone (Schweizerhof & Ramm 1984,
     /// [`crate::element::shell::PressureSurface`]) of the inflation pressure on every loaded
     /// element at the states `states` (one per part), for load factor `lambda`. Symmetric when
@@ -640,18 +654,7 @@ impl StructuralModel {
         let mut v = self.pattern.zeros();
         let mut f = vec![0.0; self.n()];
         for (p, st) in self.parts.iter().zip(states) {
-            if self.pressure != 0.0 && !p.pressure_elements.is_empty() {
-                p.assembly.add_pressure(
-                    st,
-                    load_factor * self.pressure,
-                    p.pressure_surface,
-                    Some(&p.pressure_elements),
-                    &self.plan,
-                    p.first_block,
-                    &mut v,
-                    &mut f,
-                );
-            }
+            self.add_inflation_pressure(p, st, load_factor, &mut v, &mut f);
         }
         self.pattern.to_faer(v)
     }
