@@ -378,28 +378,12 @@ impl Picture<'_, '_> {
 
     /// The picture as an SVG document.
     pub fn svg(&self, size: (u32, u32)) -> Result<String> {
-        ensure_font()?;
-        self.check()?;
-        let mut s = String::new();
-        {
-            let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-            self.draw(&root).map_err(|e| draw_error("<svg>", e))?;
-            root.present().map_err(|e| draw_error("<svg>", e))?;
-        }
-        Ok(s)
+        render_svg(self, size)
     }
 
     /// The picture as 8-bit RGB pixels, row by row (`3 w h` bytes).
     pub fn rgb(&self, size: (u32, u32)) -> Result<Vec<u8>> {
-        ensure_font()?;
-        self.check()?;
-        let mut buf = vec![255u8; 3 * size.0 as usize * size.1 as usize];
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-            self.draw(&root).map_err(|e| draw_error("<bitmap>", e))?;
-            root.present().map_err(|e| draw_error("<bitmap>", e))?;
-        }
-        Ok(buf)
+        render_rgb(self, size)
     }
 
     /// The picture as a PNG file's bytes.
@@ -409,12 +393,61 @@ impl Picture<'_, '_> {
 
     /// Writes the picture to `path` (`.svg` or `.png`), atomically.
     pub fn save(&self, path: &Path, size: (u32, u32)) -> Result<()> {
-        let bytes = match ImageFormat::from_path(path)? {
-            ImageFormat::Svg => self.svg(size)?.into_bytes(),
-            ImageFormat::Png => self.png(size)?,
-        };
-        write_atomic(path, &bytes)
+        save_drawable(self, path, size)
     }
+}
+
+impl Drawable for Picture<'_, '_> {
+    fn check_drawable(&self) -> Result<()> {
+        self.check()
+    }
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        self.draw(root)
+    }
+}
+
+/// A picture that checks its data and draws itself on any plotters backend: the one rendering
+/// path of [`Picture`], the Campbell diagram and the study plots (SVG, RGB, PNG, files).
+pub(crate) trait Drawable {
+    /// Refuses data that cannot be drawn (empty, not finite), before any drawing.
+    fn check_drawable(&self) -> Result<()>;
+    /// Draws the whole picture on `root`.
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB>;
+}
+
+/// `d` as an SVG document of `size` pixels.
+pub(crate) fn render_svg(d: &impl Drawable, size: (u32, u32)) -> Result<String> {
+    ensure_font()?;
+    d.check_drawable()?;
+    let mut s = String::new();
+    {
+        let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
+        d.draw_on(&root).map_err(|e| draw_error("<svg>", e))?;
+        root.present().map_err(|e| draw_error("<svg>", e))?;
+    }
+    Ok(s)
+}
+
+/// `d` as 8-bit RGB pixels, row by row (`3 w h` bytes).
+pub(crate) fn render_rgb(d: &impl Drawable, size: (u32, u32)) -> Result<Vec<u8>> {
+    ensure_font()?;
+    d.check_drawable()?;
+    let mut buf = vec![255u8; 3 * size.0 as usize * size.1 as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
+        d.draw_on(&root).map_err(|e| draw_error("<bitmap>", e))?;
+        root.present().map_err(|e| draw_error("<bitmap>", e))?;
+    }
+    Ok(buf)
+}
+
+/// Writes `d` to `path` (`.svg` or `.png` by its extension), atomically.
+pub(crate) fn save_drawable(d: &impl Drawable, path: &Path, size: (u32, u32)) -> Result<()> {
+    let bytes = match ImageFormat::from_path(path)? {
+        ImageFormat::Svg => render_svg(d, size)?.into_bytes(),
+        ImageFormat::Png => encode_png(&render_rgb(d, size)?, size)?,
+    };
+    write_atomic(path, &bytes)
 }
 
 /// 8-bit RGB pixels (`3 w h` bytes, row by row) as a PNG file's bytes.

@@ -10,10 +10,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::output::write_atomic;
-use super::plot::{
-    draw_error, encode_png, ensure_font, font, rgb, tick, DrawResult, ImageFormat, PALETTE,
-};
+use super::plot::{font, rgb, save_drawable, tick, DrawResult, Drawable, PALETTE};
 use crate::error::{Error, Result};
 
 /// One tracked mode.
@@ -212,28 +209,15 @@ impl CampbellPlot {
 
     /// Writes the plot to `path` (`.svg` or `.png`), atomically.
     pub fn save(&self, path: &Path, size: (u32, u32)) -> Result<()> {
-        ensure_font()?;
-        self.check()?;
-        let bytes = match ImageFormat::from_path(path)? {
-            ImageFormat::Svg => {
-                let mut s = String::new();
-                {
-                    let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-                    self.draw(&root).map_err(|e| draw_error("<svg>", e))?;
-                    root.present().map_err(|e| draw_error("<svg>", e))?;
-                }
-                s.into_bytes()
-            }
-            ImageFormat::Png => {
-                let mut buf = vec![255u8; 3 * size.0 as usize * size.1 as usize];
-                {
-                    let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-                    self.draw(&root).map_err(|e| draw_error("<bitmap>", e))?;
-                    root.present().map_err(|e| draw_error("<bitmap>", e))?;
-                }
-                encode_png(&buf, size)?
-            }
-        };
-        write_atomic(path, &bytes)
+        save_drawable(self, path, size)
+    }
+}
+
+impl Drawable for CampbellPlot {
+    fn check_drawable(&self) -> Result<()> {
+        self.check()
+    }
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        self.draw(root)
     }
 }

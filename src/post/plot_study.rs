@@ -15,11 +15,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::colormap::{luminance, Rgb};
-use super::output::write_atomic;
-use super::plot::{
-    centered, draw_error, encode_png, ensure_font, font, rgb, tick, DrawResult, ImageFormat,
-    PALETTE,
-};
+use super::plot::{centered, font, rgb, save_drawable, tick, DrawResult, Drawable, PALETTE};
 use crate::error::{Error, Result};
 
 /// One curve of a sweep plot.
@@ -151,30 +147,16 @@ impl StudyPicture {
 
     /// Writes the picture to `path` (`.svg` or `.png`), atomically.
     pub fn save(&self, path: &Path) -> Result<()> {
-        ensure_font()?;
-        self.check()?;
-        let size = self.size();
-        let bytes = match ImageFormat::from_path(path)? {
-            ImageFormat::Svg => {
-                let mut s = String::new();
-                {
-                    let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-                    self.draw(&root).map_err(|e| draw_error("<svg>", e))?;
-                    root.present().map_err(|e| draw_error("<svg>", e))?;
-                }
-                s.into_bytes()
-            }
-            ImageFormat::Png => {
-                let mut buf = vec![255u8; 3 * size.0 as usize * size.1 as usize];
-                {
-                    let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-                    self.draw(&root).map_err(|e| draw_error("<bitmap>", e))?;
-                    root.present().map_err(|e| draw_error("<bitmap>", e))?;
-                }
-                encode_png(&buf, size)?
-            }
-        };
-        write_atomic(path, &bytes)
+        save_drawable(self, path, self.size())
+    }
+}
+
+impl Drawable for StudyPicture {
+    fn check_drawable(&self) -> Result<()> {
+        self.check()
+    }
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        self.draw(root)
     }
 }
 
