@@ -136,4 +136,14 @@ fn init_writes_a_config_that_loads_and_refuses_to_overwrite() {
         tyrering().arg("init").arg(&p).status().unwrap().code(),
         Some(2)
     );
+    // `init -` writes to stdout (as `--json -`), the same text as the file, and no file `-`
+    let out = tyrering()
+        .arg("init")
+        .arg("-")
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert_eq!(out.stdout, std::fs::read(&p).unwrap());
+    assert!(!d.join("-").exists());
 }

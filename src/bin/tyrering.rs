@@ -217,7 +217,7 @@ fn parse_picture_format(s: &str) -> std::result::Result<visual::PictureFormat, S
 enum Command {
     /// Write the default configuration (the paper's tyre), commented, to PATH or stdout.
     Init {
-        /// Where to write; stdout when absent.
+        /// Where to write; stdout when absent or `-` (as `--json -`).
         path: Option<PathBuf>,
         /// Overwrite an existing file.
         #[arg(long)]
@@ -607,7 +607,7 @@ impl Common {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Init { path, force } => match path {
+        Command::Init { path, force } => match path.filter(|p| p.as_os_str() != "-") {
             None => Target::Stdout.write(DEFAULT_TOML.as_bytes()),
             Some(p) => {
                 if p.exists() && !force {
