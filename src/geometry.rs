@@ -57,6 +57,34 @@ pub fn radius_of(p: &Vec3) -> f64 {
     p[0].hypot(p[2])
 }
 
+/// `a - b`.
+#[inline]
+pub fn sub(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// The dot product `a . b`.
+#[inline]
+pub fn dot(a: Vec3, b: Vec3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The cross product `a x b` (right-handed).
+#[inline]
+pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The Euclidean length `|a|`.
+#[inline]
+pub fn norm(a: Vec3) -> f64 {
+    dot(a, a).sqrt()
+}
+
 /// The fixed cylindrical frame `[e_r, e_theta, e_y]` at the angle of point `p`.
 pub fn cylindrical_frame(p: &Vec3) -> [Vec3; 3] {
     let t = theta_of(p);
@@ -66,14 +94,6 @@ pub fn cylindrical_frame(p: &Vec3) -> [Vec3; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn cross(a: Vec3, b: Vec3) -> Vec3 {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    }
 
     #[test]
     fn frame_is_right_handed_and_angle_round_trips() {

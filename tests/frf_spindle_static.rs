@@ -79,14 +79,6 @@ fn tread_force(
     (f, x, d)
 }
 
-fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 /// The moment defect `sum_links (u x T u0 + u0 x T u)` of the grounded fixed-direction links,
 /// as three outputs linear in `u`.
 fn fixed_direction_defect(system: &TyreSystem) -> [Observation; 3] {
@@ -104,8 +96,8 @@ fn fixed_direction_defect(system: &TyreSystem) -> [Observation; 3] {
             e[l] = 1.0;
             // u x T u0: coefficient of u_l is e_l x T u0; u0 x T u: u0 x (T e_l)
             let te: [f64; 3] = std::array::from_fn(|i| t[i][l]);
-            let a = cross(&e, &tu0);
-            let b = cross(&u0, &te);
+            let a = geometry::cross(e, tu0);
+            let b = geometry::cross(u0, te);
             for k in 0..3 {
                 out[k].push((eq, a[k] + b[k]));
             }
@@ -133,7 +125,7 @@ fn fixed_direction_defect(system: &TyreSystem) -> [Observation; 3] {
                     continue;
                 };
                 let te: [f64; 3] = std::array::from_fn(|i| t[i][l]);
-                let m = cross(&r, &te);
+                let m = geometry::cross(r, te);
                 for k in 0..3 {
                     out[k].push((eq, coef * m[k]));
                 }
@@ -223,7 +215,7 @@ fn check(variant: Variant, extra: &[&str], defect: bool, subspace: bool) -> (f64
     let (mut ef, mut em, mut emi) = (0.0f64, 0.0f64, 0.0f64);
     for (k, c) in CASES.iter().enumerate() {
         let (_, x, dirv) = tread_force(&system, c.station.0, c.station.1, c.dir);
-        let m_expected = cross(&x, &dirv);
+        let m_expected = geometry::cross(x, dirv);
         let v = |o: usize| -> c64 { data.values[o][k][0] };
         let mut line = format!("  {:>11} {:<20}", variant.name(), c.name);
         for i in 0..3 {

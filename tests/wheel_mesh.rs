@@ -108,19 +108,13 @@ fn rim_normals_point_away_from_the_cavity_on_the_wetted_surface() {
     let mut checked = 0;
     for &e in &m.wetted_elements {
         let x = s.elements[e].nodes.map(|n| s.nodes[n]);
-        let a = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
-        let b = [x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2]];
-        let n = [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ];
+        let n = geometry::cross(geometry::sub(x[1], x[0]), geometry::sub(x[3], x[0]));
         let c: Vec<f64> = (0..3)
             .map(|k| 0.25 * x.iter().map(|p| p[k]).sum::<f64>())
             .collect();
         let t = geometry::theta_of(&[c[0], c[1], c[2]]);
         let er = geometry::radial(t);
-        let nl = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let nl = geometry::norm(n);
         let nr = (n[0] * er[0] + n[2] * er[2]) / nl;
         // the cavity is radially outside the rim: where the surface is mostly axial (seats,
         // well floor), the normal points inwards

@@ -67,7 +67,7 @@ use faer::sparse::{SparseColMat, Triplet};
 use rayon::prelude::*;
 
 use super::{BlockDofs, DofMap, SparsityPattern, STRUCTURAL_DOFS_PER_NODE};
-use crate::geometry::Vec3;
+use crate::geometry::{cross, dot, sub, Vec3};
 use crate::mesh::{HexFace, HexMesh, ShellMesh};
 
 /// How the coupling is integrated.
@@ -308,25 +308,6 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
         w[n - 1 - i] = w[i];
     }
     (x, w)
-}
-
-#[inline]
-fn sub(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline]
-fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-#[inline]
-fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// Bilinear quad shape functions at `(r, s)`, node order `(-1,-1), (1,-1), (1,1), (-1,1)`.

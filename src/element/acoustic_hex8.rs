@@ -490,13 +490,10 @@ mod tests {
         let centre = [0.5, 0.5, 0.5];
         for f in HEX8_FACES {
             let x: Vec<Vec3> = f.iter().map(|&a| c[a]).collect();
-            let a = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
-            let b = [x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2]];
-            let n = [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ];
+            let n = crate::geometry::cross(
+                crate::geometry::sub(x[1], x[0]),
+                crate::geometry::sub(x[3], x[0]),
+            );
             let out: f64 = (0..3).map(|k| n[k] * (x[0][k] - centre[k])).sum();
             assert!(out > 0.0, "{f:?}");
         }

@@ -276,15 +276,7 @@ pub fn section_for_wheel(
 mod tests {
     use super::*;
     use crate::element::acoustic_hex8::AcousticHex8;
-    use crate::geometry::{radius_of, Vec3};
-
-    fn cross(a: Vec3, b: Vec3) -> Vec3 {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    }
+    use crate::geometry::{cross, radius_of};
 
     #[test]
     fn rectangular_annulus_volume_converges_to_the_torus_volume() {

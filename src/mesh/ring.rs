@@ -115,13 +115,10 @@ mod tests {
         assert_eq!(m.node_set(EDGE_Y_NEG).len(), 90);
         for e in &m.elements {
             let x: Vec<_> = e.nodes.iter().map(|&n| m.nodes[n]).collect();
-            let a = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
-            let b = [x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2]];
-            let n = [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ];
+            let n = crate::geometry::cross(
+                crate::geometry::sub(x[1], x[0]),
+                crate::geometry::sub(x[3], x[0]),
+            );
             let c = [(x[0][0] + x[2][0]) / 2.0, 0.0, (x[0][2] + x[2][2]) / 2.0];
             assert!(
                 n[0] * c[0] + n[2] * c[2] > 0.0,

@@ -36,7 +36,7 @@ use super::structural::{ShellPart, StructuralModel, WHEEL_CLAMP};
 use crate::assembly::coupling::{quad_map, quad_shape_functions};
 use crate::element::shell::Matrix24;
 use crate::element::Element;
-use crate::geometry::Vec3;
+use crate::geometry::{cross, Vec3};
 use crate::solve::frf::{Observation, SparseVector};
 
 /// Names of the six spindle components, in the order of [`StructuralModel::spindle_loads`].
@@ -133,7 +133,7 @@ impl SpindleSum {
         // moment x × (coef e_c)
         let mut e = [0.0; 3];
         e[component] = coef;
-        let m = cross(x, &e);
+        let m = cross(*x, e);
         for (k, mk) in m.iter().enumerate() {
             if *mk != 0.0 {
                 *self.slot(3 + k, term).entry(eq).or_insert(0.0) += mk;
@@ -145,14 +145,6 @@ impl SpindleSum {
         let mut it = self.parts.into_iter();
         SPINDLE_COMPONENTS.map(|name| it.next().expect("six parts").into_observation(name))
     }
-}
-
-fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 impl StructuralModel {
@@ -399,7 +391,7 @@ impl StructuralModel {
                 };
                 let mut e = [0.0; 3];
                 e[i] = 1.0;
-                let m = cross(&e, &f);
+                let m = cross(e, f);
                 for (k, mk) in m.iter().enumerate() {
                     sum.add(&[0.0; 3], 3 + k, eq, -mk, Term::Stiffness);
                 }
@@ -416,7 +408,7 @@ fn face_quadrature(x: &[Vec3; 4]) -> Vec<([f64; 4], Vec3, Vec3)> {
     for (r, s) in [(-g, -g), (g, -g), (g, g), (-g, g)] {
         let n = quad_shape_functions(r, s);
         let (p, xr, xs) = quad_map(x, r, s);
-        out.push((n, p, cross(&xr, &xs)));
+        out.push((n, p, cross(xr, xs)));
     }
     out
 }

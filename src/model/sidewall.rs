@@ -18,7 +18,7 @@
 
 use crate::config::SidewallPlacement;
 use crate::element::spring::{DirectionalConstants, SpringLink};
-use crate::geometry::{self, Vec3};
+use crate::geometry::{self, cross, norm, sub, Vec3};
 use crate::mesh::ShellMesh;
 
 /// Per-unit-area sidewall constants (N/m3 and N s/m3).
@@ -64,22 +64,6 @@ pub fn quad_area(x: &[Vec3]) -> f64 {
     let d1 = sub(x[2], x[0]);
     let d2 = sub(x[3], x[1]);
     0.5 * norm(cross(d1, d2))
-}
-
-fn sub(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn norm(a: Vec3) -> f64 {
-    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
 }
 
 /// Tributary lengths of the nodes of a closed edge loop given in circumferential order.

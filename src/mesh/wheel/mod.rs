@@ -21,7 +21,7 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use crate::config::Wheel;
-use crate::geometry::Vec3;
+use crate::geometry::{cross, norm, sub, Vec3};
 use crate::mesh::ShellMesh;
 pub use profile::{Point2, Region, WheelGeometryError, WheelProfile};
 pub use revolve::{MeridianElement, MeridianMesh};
@@ -159,22 +159,6 @@ fn cavity_profile(w: &Wheel, mm: &MeridianMesh) -> RimCavityProfile {
     }
 }
 
-fn sub3(a: &Vec3, b: &Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross3(a: &Vec3, b: &Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn norm3(a: &Vec3) -> f64 {
-    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
-}
-
 /// Area of a bilinear quad (2 x 2 Gauss rule on `|x_xi x x_eta|`).
 pub fn quad_area(x: &[Vec3; 4]) -> f64 {
     let g = 1.0 / 3f64.sqrt();
@@ -191,7 +175,7 @@ pub fn quad_area(x: &[Vec3; 4]) -> f64 {
                     deta[c] += 0.25 * dn_deta[k] * x[k][c];
                 }
             }
-            a += norm3(&cross3(&dxi, &deta));
+            a += norm(cross(dxi, deta));
         }
     }
     a
@@ -262,34 +246,32 @@ pub fn mesh_quality(mesh: &ShellMesh) -> MeshQuality {
     for e in &mesh.elements {
         let x = e.nodes.map(|n| mesh.nodes[n]);
         q.min_area = q.min_area.min(quad_area(&x));
-        let edges: Vec<f64> = (0..4)
-            .map(|k| norm3(&sub3(&x[(k + 1) % 4], &x[k])))
-            .collect();
+        let edges: Vec<f64> = (0..4).map(|k| norm(sub(x[(k + 1) % 4], x[k]))).collect();
         let lmax = edges.iter().cloned().fold(0.0, f64::max);
         let lmin = edges.iter().cloned().fold(f64::INFINITY, f64::min);
         q.max_aspect_ratio = q.max_aspect_ratio.max(lmax / lmin);
-        let n = cross3(&sub3(&x[1], &x[0]), &sub3(&x[3], &x[0]));
+        let n = cross(sub(x[1], x[0]), sub(x[3], x[0]));
         // corner cross products projected on the element normal
         let nn = {
-            let d1 = sub3(&x[2], &x[0]);
-            let d2 = sub3(&x[3], &x[1]);
-            let c = cross3(&d1, &d2);
-            let l = norm3(&c);
+            let d1 = sub(x[2], x[0]);
+            let d2 = sub(x[3], x[1]);
+            let c = cross(d1, d2);
+            let l = norm(c);
             [c[0] / l, c[1] / l, c[2] / l]
         };
         let mut cmin = f64::INFINITY;
         let mut cmax: f64 = 0.0;
         for k in 0..4 {
-            let a = sub3(&x[(k + 1) % 4], &x[k]);
-            let b = sub3(&x[(k + 3) % 4], &x[k]);
-            let c = cross3(&a, &b);
+            let a = sub(x[(k + 1) % 4], x[k]);
+            let b = sub(x[(k + 3) % 4], x[k]);
+            let c = cross(a, b);
             let v = c[0] * nn[0] + c[1] * nn[1] + c[2] * nn[2];
             cmin = cmin.min(v);
             cmax = cmax.max(v.abs());
         }
         q.min_corner_ratio = q.min_corner_ratio.min(cmin / cmax);
-        let ln = norm3(&n);
-        let d = sub3(&x[2], &x[0]);
+        let ln = norm(n);
+        let d = sub(x[2], x[0]);
         let warp = (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]).abs() / ln;
         q.max_warp = q.max_warp.max(warp / (0.25 * edges.iter().sum::<f64>()));
     }
