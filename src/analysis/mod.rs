@@ -10,6 +10,7 @@ pub mod mac;
 pub mod modal;
 pub mod modes;
 pub mod rotation;
+pub mod rotation_damped;
 pub mod rotation_frf;
 pub mod sensitivity;
 pub mod study;

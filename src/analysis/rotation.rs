@@ -142,7 +142,7 @@ pub fn frame_rows(m: &RotatingMode, speed_kmh: f64) -> [FrameRow; 2] {
 
 /// The full structural equation of the x, y, z translation of every ring node (`None`:
 /// constrained), node by node.
-fn ring_equations(system: &TyreSystem) -> Vec<Option<usize>> {
+pub(crate) fn ring_equations(system: &TyreSystem) -> Vec<Option<usize>> {
     let ring = system.structure.ring();
     (0..ring.mesh.nodes.len())
         .flat_map(|node| {
@@ -229,17 +229,20 @@ fn dominant_order(system: &TyreSystem, field: &[c64], n_max: usize) -> usize {
         .0
 }
 
-/// The real shape of largest norm among the phases of a complex vector (`q e^{-j phi}`,
-/// `phi = arg(sum q_k^2) / 2`).
-fn real_part_at_best_phase(q: &[c64]) -> Vec<f64> {
-    let s: c64 = q.iter().map(|z| z * z).sum();
+/// The real shape `Re(q e^{-j phi})` whose structural part has the largest norm among the
+/// phases, `phi = arg(sum_{k < ms} q_k^2) / 2` over the `ms` structural coordinates only: they
+/// are mass-orthonormal, so this is the phase of largest structural kinetic energy, whereas
+/// the acoustic coordinates (scaled by the cavity's own energy norm) would pull the phase
+/// towards the air's part of a coupled mode.
+fn real_part_at_best_phase(q: &[c64], ms: usize) -> Vec<f64> {
+    let s: c64 = q[..ms.min(q.len())].iter().map(|z| z * z).sum();
     let phi = 0.5 * s.im.atan2(s.re);
     let rot = c64::new(phi.cos(), -phi.sin());
     q.iter().map(|z| (z * rot).re).collect()
 }
 
 /// Classifies one complex mode `q` (reduced coordinates of `block`) at `omega_mode` (rad/s).
-fn classify(
+pub(crate) fn classify(
     system: &TyreSystem,
     block: usize,
     q: &[c64],
@@ -266,7 +269,11 @@ fn classify(
     } else {
         Direction::Backward
     };
-    let id = system.identify(block, &real_part_at_best_phase(q), omega_mode);
+    let id = system.identify(
+        block,
+        &real_part_at_best_phase(q, b.structural_size()),
+        omega_mode,
+    );
     let f_rot = omega_mode / std::f64::consts::TAU;
     RotatingMode {
         label: format!("{}{}", id.label, direction.suffix()),

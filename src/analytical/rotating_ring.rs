@@ -189,6 +189,169 @@ pub fn rotating_shear_deformable_order(
     hermitian_quadratic_roots(&k, &mass, &gc)
 }
 
+/// One damped travelling wave: the root `lambda = -sigma + j omega_d` of the ansatz
+/// `e^{j n theta} e^{lambda t}` (rotating frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedWave {
+    /// Damped frequency `|Im lambda|` (rad/s).
+    pub frequency_rad_s: f64,
+    /// Decay rate `sigma = -Re lambda` (1/s).
+    pub decay_rate: f64,
+}
+
+impl DampedWave {
+    /// Damping ratio `sigma / |lambda|`.
+    pub fn damping_ratio(&self) -> f64 {
+        self.decay_rate / self.decay_rate.hypot(self.frequency_rad_s)
+    }
+}
+
+/// The damped travelling waves of one order (forward and backward, each ascending in
+/// frequency).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DampedTravellingWaves {
+    /// Forward waves (with the spin).
+    pub forward: Vec<DampedWave>,
+    /// Backward waves (against the spin).
+    pub backward: Vec<DampedWave>,
+}
+
+/// The roots of `lambda^2 M + lambda (C_d - j G_c) + K = 0` (module docs, with the
+/// foundation's dashpots `C_d` added) through the companion form; a root with `Im lambda > 0`
+/// is the wave `e^{j(n theta + omega t)}`, backward relative to the ring, one with `Im lambda
+/// < 0` forward (as for the undamped roots).
+fn damped_quadratic_roots(
+    k: &[Vec<c64>],
+    mass: &[f64],
+    gc: &[Vec<c64>],
+    dashpots: &[f64],
+) -> DampedTravellingWaves {
+    let m = mass.len();
+    let zero = c64::new(0.0, 0.0);
+    let a = Mat::<c64>::from_fn(2 * m, 2 * m, |i, j| {
+        if i < m {
+            if j == m + i {
+                c64::new(1.0, 0.0)
+            } else {
+                zero
+            }
+        } else {
+            let r = i - m;
+            if j < m {
+                -k[r][j] / mass[r]
+            } else {
+                let col = j - m;
+                let mut c = c64::new(0.0, -1.0) * gc[r][col];
+                if r == col {
+                    c += c64::new(dashpots[r], 0.0);
+                }
+                -c / mass[r]
+            }
+        }
+    });
+    let evd = a.eigen().expect("small dense eigenproblem");
+    let mut forward = Vec::new();
+    let mut backward = Vec::new();
+    for i in 0..2 * m {
+        // the companion form's roots are good to the round-off of its largest root (the
+        // shear branch, thousands of times the lowest): each is refined on Q(lambda) itself
+        let l = refine_damped_root(k, mass, gc, dashpots, evd.S()[i]);
+        let wave = DampedWave {
+            frequency_rad_s: l.im.abs(),
+            decay_rate: -l.re,
+        };
+        if l.im > 0.0 {
+            backward.push(wave);
+        } else if l.im < 0.0 {
+            forward.push(wave);
+        }
+    }
+    let by_frequency =
+        |a: &DampedWave, b: &DampedWave| a.frequency_rad_s.total_cmp(&b.frequency_rad_s);
+    forward.sort_by(by_frequency);
+    backward.sort_by(by_frequency);
+    DampedTravellingWaves { forward, backward }
+}
+
+/// Newton's method on `det Q(lambda) = 0`, `Q = lambda^2 M + lambda (C_d - j G_c) + K`: the
+/// step is `1 / tr(Q^-1 dQ/dlambda)` (Jacobi's formula, `(det Q)' = det Q tr(Q^-1 Q')`).
+fn refine_damped_root(
+    k: &[Vec<c64>],
+    mass: &[f64],
+    gc: &[Vec<c64>],
+    dashpots: &[f64],
+    start: c64,
+) -> c64 {
+    type C = nalgebra::Complex<f64>;
+    let m = mass.len();
+    let c_entry = |i: usize, j: usize| {
+        let mut c = c64::new(0.0, -1.0) * gc[i][j];
+        if i == j {
+            c += c64::new(dashpots[i], 0.0);
+        }
+        C::new(c.re, c.im)
+    };
+    let mut l = C::new(start.re, start.im);
+    for _ in 0..30 {
+        let q = nalgebra::DMatrix::<C>::from_fn(m, m, |i, j| {
+            let diag = if i == j {
+                l * l * mass[i]
+            } else {
+                C::new(0.0, 0.0)
+            };
+            diag + l * c_entry(i, j) + C::new(k[i][j].re, k[i][j].im)
+        });
+        let dq = nalgebra::DMatrix::<C>::from_fn(m, m, |i, j| {
+            let diag = if i == j {
+                l * (2.0 * mass[i])
+            } else {
+                C::new(0.0, 0.0)
+            };
+            diag + c_entry(i, j)
+        });
+        let Some(x) = q.lu().solve(&dq) else { break };
+        let trace: C = (0..m).map(|i| x[(i, i)]).sum();
+        if trace.norm() == 0.0 || !trace.norm().is_finite() {
+            break;
+        }
+        let step = C::new(1.0, 0.0) / trace;
+        l -= step;
+        if step.norm() <= 1e-15 * l.norm() {
+            break;
+        }
+    }
+    c64::new(l.re, l.im)
+}
+
+/// The damped waves of order `n >= 1` of the shear-deformable rotating ring
+/// ([`rotating_shear_deformable_order`]) on a foundation with viscous dashpots per unit area
+/// `radial_damping` (c_3) and `tangential_damping` (c_theta), N s/m3, which turn with the
+/// ring: in the co-rotating frame their forces are `-c_3 dw/dt`, `-c_theta dv/dt`
+/// ("rotating damping", Genta, "Dynamics of Rotating Systems", Springer 2005, Sec. 4.6; the
+/// paper's Section 2 foundation with its Eq. 23 dashpots), and the equation of the amplitudes
+/// is `lambda^2 M + lambda (C_d - j G_c) + K = 0`, `C_d = diag(c_3, c_theta, 0)` (the
+/// transformation to the complex amplitudes leaves a diagonal matrix unchanged).
+pub fn rotating_shear_deformable_order_damped(
+    ring: &RingModel,
+    n: u32,
+    shear_modulus: f64,
+    shear_correction: f64,
+    spin: f64,
+    radial_damping: f64,
+    tangential_damping: f64,
+) -> DampedTravellingWaves {
+    let kr = ring.shear_deformable_stiffness(n, shear_modulus, shear_correction);
+    let d = [c64::new(1.0, 0.0), c64::new(0.0, -1.0), c64::new(0.0, -1.0)];
+    let mut k: Vec<Vec<c64>> = (0..3)
+        .map(|i| (0..3).map(|j| d[i] * kr[i][j] * d[j].conj()).collect())
+        .collect();
+    let m = ring.mass_per_area();
+    let mut gc = vec![vec![c64::new(0.0, 0.0); 3]; 3];
+    rotation_terms(&mut k, &mut gc, m, spin);
+    let mass = [m, m, ring.density * ring.thickness.powi(3) / 12.0];
+    damped_quadratic_roots(&k, &mass, &gc, &[radial_damping, tangential_damping, 0.0])
+}
+
 /// Bryan's factor `2 / (n^2 + 1)`: the rate, per unit spin, at which the pattern of a free
 /// thin inextensional ring's standing wave lags the ring (module docs).
 pub fn bryan_factor(n: u32) -> f64 {
@@ -233,6 +396,54 @@ mod tests {
             assert!((w.forward_rad_s[0] / o.lower_rad_s - 1.0).abs() < 1e-9);
             assert!((w.forward_rad_s[1] / o.upper_rad_s - 1.0).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn without_dashpots_the_damped_waves_are_the_undamped_ones() {
+        let r = free_ring(40.0, 4.5e8);
+        let g = 4.5e8 / 2.0;
+        for n in 2..=6 {
+            let u = rotating_shear_deformable_order(&r, n, g, 5.0 / 6.0, 40.0);
+            let d = rotating_shear_deformable_order_damped(&r, n, g, 5.0 / 6.0, 40.0, 0.0, 0.0);
+            for (a, b) in u.forward_rad_s.iter().zip(&d.forward) {
+                assert!(
+                    (b.frequency_rad_s / a - 1.0).abs() < 1e-9,
+                    "n {n}: {a} vs {b:?}"
+                );
+                assert!(b.decay_rate.abs() < 1e-9 * a, "n {n}");
+            }
+            for (a, b) in u.backward_rad_s.iter().zip(&d.backward) {
+                assert!((b.frequency_rad_s / a - 1.0).abs() < 1e-9, "n {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_rigid_ring_on_dashpots_decays_as_one_degree_of_freedom() {
+        // a nearly rigid ring on a foundation with equal radial and tangential constants: its
+        // n = 1 branch is the rigid translation, the 1-DOF m x'' + c x' + k x = 0 per unit
+        // area, which decays at sigma = c / 2m (any vibrations textbook)
+        let (k, c) = (1e7, 2e3);
+        let mut r = RingModel::new(
+            0.3,
+            0.01,
+            4.5e8,
+            1100.0,
+            0.0,
+            k,
+            k,
+            0.0,
+            PretensionModel::Equilibrium,
+            0.0,
+        );
+        r.membrane_stiffness *= 1e3;
+        let d = rotating_shear_deformable_order_damped(&r, 1, 1e12, 5.0 / 6.0, 0.0, c, c);
+        let m = r.mass_per_area();
+        let low = d.forward[0];
+        assert!(
+            (low.decay_rate / (c / (2.0 * m)) - 1.0).abs() < 1e-6,
+            "{low:?}"
+        );
     }
 
     #[test]
