@@ -6,7 +6,8 @@ use std::process::Command;
 
 use tyrering::analysis::modes::modes_report;
 use tyrering::analysis::sensitivity::{
-    sensitivity_analysis, Method, MethodChoice, SensitivityOptions, SensitivityReport,
+    sensitivity_analysis, MatrixDerivative, Method, MethodChoice, SensitivityOptions,
+    SensitivityReport,
 };
 use tyrering::analysis::study::{format_value, run_study, Factor, RunStatus, StudySpec};
 use tyrering::config::{Config, SolverChoice};
@@ -129,6 +130,174 @@ fn eigenvalue_derivatives_match_whole_analyses_on_the_full_model() {
         .unwrap();
     let s = eigen.frequency[ac][1].unwrap();
     assert!(s > 0.3 && s < 0.5, "S(acoustic 1, K) = {s}");
+}
+
+/// The largest absolute difference of the frequency sensitivities.
+fn worst_absolute(eigen: &SensitivityReport, whole: &SensitivityReport) -> f64 {
+    let mut worst = 0.0f64;
+    for (e, w) in eigen
+        .frequency
+        .iter()
+        .flatten()
+        .zip(whole.frequency.iter().flatten())
+    {
+        worst = worst.max((e.unwrap() - w.unwrap()).abs());
+    }
+    worst
+}
+
+#[test]
+fn scaled_and_reinflated_matrix_derivatives_match_whole_analyses_on_the_full_model() {
+    // the densities and the air's density by the exact scaling of one part's nominal block
+    // matrix (no rebuild), the pressure and N_yy by the structure re-inflated on the nominal
+    // geometry (their effect is the prestate's alone), each against two complete analyses
+    let config = Config::paper_default();
+    let params = [
+        "treadband.density",
+        "sidewall.mass",
+        "wheel.density",
+        "cavity.density",
+        "tyre.inflation_pressure",
+        "prestress.axial_edge_tension",
+    ];
+    let eigen = sensitivity_analysis(
+        &config,
+        &options(Variant::Full, &params, MethodChoice::Auto),
+    )
+    .unwrap();
+    let kinds: Vec<MatrixDerivative> = eigen.parameters.iter().map(|p| p.matrices).collect();
+    assert_eq!(
+        kinds,
+        [
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Reinflated,
+            MatrixDerivative::Reinflated,
+        ]
+    );
+    assert!(eigen.parameters.iter().all(|p| p.method == Method::Eigen));
+    // no rebuild for the scaled ones: a fraction of one re-inflation's time
+    let reinflate = eigen.parameters[4].rebuild_s;
+    for p in &eigen.parameters[..4] {
+        assert!(
+            p.rebuild_s < 0.5 * reinflate,
+            "{}: {} s vs {reinflate} s",
+            p.key,
+            p.rebuild_s
+        );
+    }
+    let whole = sensitivity_analysis(
+        &config,
+        &options(Variant::Full, &params, MethodChoice::Whole),
+    )
+    .unwrap();
+    let (worst, compared) = worst_relative(&eigen, &whole, 0.05);
+    eprintln!("scaled/reinflated vs whole: worst relative {worst:.3e} over {compared}, worst absolute {:.3e}", worst_absolute(&eigen, &whole));
+    assert!(compared >= 30, "{compared}");
+    assert!(worst < 1e-2, "worst relative difference {worst:.3e}");
+    assert!(worst_absolute(&eigen, &whole) < 1.5e-3);
+    // independent bounds (Rayleigh's quotient of the conservative part): a parameter that only
+    // scales a mass matrix (or the air's density, which scales K_f by 1/rho and so only
+    // softens) can never raise a frequency, and lowers it at most as 1/sqrt(p): -1/2 <= S <= 0;
+    // the (2,0) mode is the treadband's, S(rho) near -1/2
+    for row in &eigen.frequency {
+        for s in &row[..4] {
+            let s = s.unwrap();
+            assert!((-0.5 - 1e-3..=1e-3).contains(&s), "mass-only S = {s}");
+        }
+    }
+    let r20 = eigen.modes.iter().position(|m| m.label == "(2,0)").unwrap();
+    let s = eigen.frequency[r20][0].unwrap();
+    assert!(s < -0.40 && s > -0.5, "S((2,0), rho) = {s}");
+}
+
+#[test]
+fn damping_parameters_leave_the_frequencies_and_match_the_damping_ratios_of_whole_analyses() {
+    let config = Config::paper_default();
+    let params = ["treadband.loss_factor", "sidewall.radial_damping"];
+    let undamped = sensitivity_analysis(
+        &config,
+        &options(Variant::RingOnly, &params, MethodChoice::Auto),
+    )
+    .unwrap();
+    assert!(undamped
+        .parameters
+        .iter()
+        .all(|p| p.matrices == MatrixDerivative::Zero));
+    assert!(undamped.frequency.iter().flatten().all(|s| *s == Some(0.0)));
+    let damped = |method| SensitivityOptions {
+        damped: true,
+        ..options(Variant::RingOnly, &params, method)
+    };
+    let eigen = sensitivity_analysis(&config, &damped(MethodChoice::Auto)).unwrap();
+    assert_eq!(eigen.parameters[0].matrices, MatrixDerivative::Scaled);
+    assert_eq!(eigen.parameters[1].matrices, MatrixDerivative::Reinflated);
+    let whole = sensitivity_analysis(&config, &damped(MethodChoice::Whole)).unwrap();
+    // the whole analyses' undamped frequencies do not move either
+    assert!(whole
+        .frequency
+        .iter()
+        .flatten()
+        .all(|s| s.unwrap().abs() < 1e-9));
+    let (e, w) = (eigen.damping.unwrap(), whole.damping.unwrap());
+    let mut worst = 0.0f64;
+    let mut compared = 0;
+    for (re, rw) in e.iter().zip(&w) {
+        for (a, b) in re.iter().zip(rw) {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            if b.abs() > 0.05 {
+                worst = worst.max((a / b - 1.0).abs());
+                compared += 1;
+            }
+        }
+    }
+    eprintln!("damping ratios vs whole: worst relative {worst:.3e} over {compared}");
+    assert!(compared >= 10, "{compared}");
+    assert!(worst < 1e-2, "worst relative difference {worst:.3e}");
+}
+
+#[test]
+fn sweep_exact_off_gives_the_reduced_models_values_and_auto_the_refined_ones() {
+    for exact in [Some(false), None, Some(true)] {
+        let spec = StudySpec {
+            exact,
+            ..axial_stiffness_sweep(2, false)
+        };
+        let r = run_study(&Config::paper_default(), &spec).unwrap();
+        for run in &r.runs {
+            let set = format!("sidewall.axial_stiffness={}", format_value(run.values[0]));
+            let mut config = Config::load(None, &[set]).unwrap();
+            config.exact_modes = exact;
+            let one = modes_report(&config, Variant::RingOnly, spec.count, false).unwrap();
+            config.exact_modes = if exact == Some(false) {
+                None
+            } else {
+                Some(false)
+            };
+            let other = modes_report(&config, Variant::RingOnly, spec.count, false).unwrap();
+            let mut differs = 0;
+            for m in &run.modes {
+                let j = m.run_entry.expect("every mode tracked");
+                let f = m.frequency_hz.unwrap();
+                assert_eq!(
+                    f.to_bits(),
+                    one.modes[j].frequency_hz.to_bits(),
+                    "{exact:?}"
+                );
+                if f != other.modes[j].frequency_hz {
+                    differs += 1;
+                }
+            }
+            // refinement moves most modes (by up to ~1e-4 relative on ring-only)
+            assert!(
+                differs * 2 > run.modes.len(),
+                "{exact:?}: {differs} of {}",
+                run.modes.len()
+            );
+        }
+    }
 }
 
 fn axial_stiffness_sweep(count: usize, damped: bool) -> StudySpec {

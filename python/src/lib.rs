@@ -642,7 +642,7 @@ fn py_cavity(py: Python<'_>, cfg: &PyConfig, count: usize) -> PyResult<String> {
 /// config is validated before the first run, as the CLI does; a bad key or value raises
 /// ConfigError naming the field, with the CLI's message.
 #[pyfunction]
-#[pyo3(name = "sweep", signature = (cfg, vary, samples=None, seed=1, damped=false, variant="full", count=40, f_max=300.0, min_mac=0.5, frf=Vec::new(), solver=None))]
+#[pyo3(name = "sweep", signature = (cfg, vary, samples=None, seed=1, damped=false, variant="full", count=40, f_max=300.0, min_mac=0.5, frf=Vec::new(), solver=None, exact="auto"))]
 #[allow(clippy::too_many_arguments)]
 fn py_sweep(
     py: Python<'_>,
@@ -657,8 +657,10 @@ fn py_sweep(
     min_mac: f64,
     frf: Vec<String>,
     solver: Option<&str>,
+    exact: &str,
 ) -> PyResult<(String, Vec<String>)> {
     let variant = parse_variant(variant)?;
+    let exact = parse_exact(exact)?;
     let solver = parse_solver(solver)?;
     let factors = vary
         .iter()
@@ -681,6 +683,7 @@ fn py_sweep(
         solver,
         min_mac,
         frf,
+        exact,
     };
     spec.check().map_err(py_err)?;
     let base = cfg.config.clone();

@@ -281,6 +281,7 @@ def sweep(
     f_max: float = 300.0,
     min_mac: float = 0.5,
     solver: Optional[str] = None,
+    exact: str = "auto",
 ) -> SweepResult:
     """A design study (``tyrering sweep``, issue 14): the modal analysis over a grid or a
     Latin-hypercube sample of config keys, every nominal mode tracked across the runs by
@@ -308,6 +309,9 @@ def sweep(
     variant, count, f_max, min_mac, solver
         ``--variant`` (full), ``--count`` (40 modes per run), ``--f-max`` (300 Hz: the
         nominal modes tracked), ``--min-mac`` (0.5), ``--solver`` (auto).
+    exact : str
+        ``--exact``: ``"auto"`` (refined exact modes on the cyclic path), ``"on"``, ``"off"``
+        (the reduced model's values), as in :func:`modes`.
 
     Returns
     -------
@@ -339,6 +343,7 @@ def sweep(
         float(min_mac),
         frf,
         solver,
+        exact,
     )
     return SweepResult(_json.loads(data), columns)
 

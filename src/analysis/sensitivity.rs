@@ -18,19 +18,31 @@
 //!   iteration with a sparse LU of `A - sigma B` at its Ritz value (and of its transpose for
 //!   `Y`) until the relative residual is below 1e-10. A derivative in the fixed reduced basis
 //!   would carry the basis' eigenvector error to first order (the eigenvalues only to second
-//!   order): a few percent here. The matrix derivatives are central differences of the
-//!   assembled block matrices, `dA = (A(p + dp) - A(p - dp)) / (2 dp)`: the model is rebuilt
-//!   and re-inflated at `p +- dp` (so a parameter that changes the inflated state, such as
-//!   the treadband modulus, carries that change in `dA`) and the matrices of the nominal
-//!   harmonics assembled; no eigenproblem is solved at `p +- dp`.
-//!   `df/dp = dlambda/dp / (8 pi^2 f)` since `lambda = (2 pi f)^2`.
+//!   order): a few percent here. `df/dp = dlambda/dp / (8 pi^2 f)` since `lambda = (2 pi f)^2`.
+//!   The matrix derivatives `dA = (A(p + dp) - A(p - dp)) / (2 dp)` are central differences
+//!   of the block matrices at `p +- dp`; no eigenproblem is solved there. How those matrices
+//!   are had depends on how the parameter enters them ([`Enters`]; [`MatrixDerivative`],
+//!   named per parameter in the output):
+//!   - `rebuilt` (a thickness or the width: the geometry changes): the whole model rebuilt,
+//!     re-inflated, and the nominal harmonics assembled;
+//!   - `reinflated` (a stiffness, the pressure, `N_yy`: the inflated state changes, and its
+//!     tangent with it, so `dA` carries the prestate's change): the structure rebuilt and
+//!     re-inflated at `p +- dp` on the nominal geometry, the nominal cavity blocks and cyclic
+//!     symmetry kept;
+//!   - `scaled` (a density, the sidewall mass, a loss factor, the air's bulk modulus and
+//!     density, at rest with the spring sidewall): the parameter is a linear factor of one
+//!     part's matrix, which does not enter the inflated state, so the perturbed blocks are the
+//!     nominal ones with that part's share scaled: `M(p (1 + s)) = M + s M_part`, `H + s
+//!     H_part`, the air's `M_f / (1 + s)` or `K_f / (1 + s)`. Exact, no rebuild;
+//!   - `zero` (a dashpot constant without `damped`): `A` and `B` do not depend on it, `df/dp =
+//!     0` exactly.
+//!
 //!   With `damped` the damping ratio's derivative is the central difference of the complex
-//!   modes of the projected reduced models at `p +- dp` (same fixed basis).
-//! - **whole analyses** (`whole`): central differences of two complete analyses at `p +- dp`,
-//!   the modes of each tracked onto the nominal ones ([`super::tracking`]). Used for the
-//!   parameters that act only through the inflated prestate (the inflation pressure and the
-//!   axial edge tension `N_yy`: they change no element matrix at a given state), and
-//!   available for all as the reference the tests check the derivatives against.
+//!   modes of the reduced models projected at `p +- dp` on the nominal basis (the same
+//!   perturbed block matrices).
+//! - **whole analyses** (`whole`, `--method whole`): central differences of two complete
+//!   analyses at `p +- dp`, the modes of each tracked onto the nominal ones
+//!   ([`super::tracking`]): the reference the tests check the derivatives against.
 //!
 //! The nominal design pins the sidewall constants to their values (derived from the measured
 //! modes, Section 3.3, when the config leaves them out): otherwise a change of the ring's mass
@@ -54,12 +66,54 @@ use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
 use crate::model::cavity::CavityModel;
 use crate::model::matrices::{AcousticMatrices, SystemMatrices};
-use crate::model::sector::CyclicOperators;
+use crate::model::sector::{CyclicOperators, Rows, Side};
 use crate::model::structural::StructuralModel;
 use crate::model::{prestress, Variant};
 use crate::post::identify::ModeFamily;
 use crate::post::table::Table;
 use crate::solve::reduced::{sparse_gram, ReducedModel};
+
+/// How a parameter enters the block matrices of the undamped and damped eigenproblems, and
+/// so what has to be redone to have them at `p +- dp` ([`MatrixDerivative`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Enters {
+    /// It changes the meshes' geometry (a thickness or width: the ring's radii, the cavity's
+    /// section and its coupling): the whole model rebuilt and re-inflated.
+    Geometry,
+    /// An element or spring stiffness, or a load of the inflated state (pressure, `N_yy`),
+    /// on the nominal geometry: the structure rebuilt and re-inflated, the nominal cavity
+    /// matrices and cyclic symmetry kept (they depend on the geometry and the air only).
+    Prestate,
+    /// A linear factor of one part's mass matrix (the density of an isotropic shell,
+    /// `M_e = rho int N^T diag(h, h, h, h^3/12, ..) N dA`; the sidewall's lumped masses, all
+    /// proportional to `sidewall.mass` when `sidewall.bead_mass` is not given, Section 3.3).
+    /// At rest the inflated state does not depend on any mass.
+    Mass(Part),
+    /// A linear factor of one part's hysteretic stiffness `eta K_material` (Eqs. 23-24).
+    Loss(Part),
+    /// A sidewall dashpot constant: only the viscous damping matrix `C` (Section 3.3).
+    Dashpot,
+    /// The air's bulk modulus `K`: `M_f = (1/K) int N^T N dV` (the Helmholtz equation
+    /// `(1/K) p'' - div((1/rho) grad p) = 0`, `element::acoustic_hex8`).
+    AirBulkModulus,
+    /// The air's density `rho`: `K_f = (1/rho) int grad N^T grad N dV`.
+    AirDensity,
+    /// The air's loss factor: the hysteretic `eta_f K_f`.
+    AirLoss,
+}
+
+/// A part whose mass or hysteretic stiffness a parameter scales.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Part {
+    /// The treadband ring's shell elements.
+    Ring,
+    /// The wheel's shell elements.
+    Wheel,
+    /// The sidewall's lumped masses on the ring edges and the bead seats.
+    SidewallLumped,
+}
 
 /// A physical parameter of the study.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -70,83 +124,143 @@ pub struct ParameterDef {
     pub symbol: &'static str,
     /// Unit.
     pub unit: &'static str,
-    /// The parameter acts only through the inflated prestate (whole analyses).
-    pub prestate_only: bool,
+    /// How it enters the matrices.
+    pub enters: Enters,
     /// Needs the wheel.
     pub wheel: bool,
     /// Needs the cavity.
     pub cavity: bool,
 }
 
-const fn p(key: &'static str, symbol: &'static str, unit: &'static str) -> ParameterDef {
+const fn p(
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    enters: Enters,
+) -> ParameterDef {
     ParameterDef {
         key,
         symbol,
         unit,
-        prestate_only: false,
+        enters,
         wheel: false,
         cavity: false,
     }
 }
 
+const fn wheel(
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    enters: Enters,
+) -> ParameterDef {
+    ParameterDef {
+        wheel: true,
+        ..p(key, symbol, unit, enters)
+    }
+}
+
+const fn air(
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    enters: Enters,
+) -> ParameterDef {
+    ParameterDef {
+        cavity: true,
+        ..p(key, symbol, unit, enters)
+    }
+}
+
 /// Every physical parameter (the default of `--params`).
 pub const PARAMETERS: [ParameterDef; 23] = [
-    p("treadband.storage_modulus", "E'", "Pa"),
-    p("treadband.loss_factor", "eta", "-"),
-    p("treadband.poisson_ratio", "nu", "-"),
-    p("treadband.density", "rho", "kg/m3"),
-    p("treadband.thickness", "h", "m"),
-    p("treadband.width", "b", "m"),
-    ParameterDef {
-        prestate_only: true,
-        ..p("tyre.inflation_pressure", "p", "Pa")
-    },
-    p("sidewall.radial_stiffness", "k_3", "N/m3"),
-    p("sidewall.tangential_stiffness", "k_theta", "N/m3"),
-    p("sidewall.axial_stiffness", "k_a", "N/m3"),
-    p("sidewall.radial_damping", "c_3", "N s/m3"),
-    p("sidewall.tangential_damping", "c_theta", "N s/m3"),
-    p("sidewall.axial_damping", "c_a", "N s/m3"),
-    p("sidewall.mass", "m_sw", "kg"),
-    ParameterDef {
-        prestate_only: true,
-        ..p("prestress.axial_edge_tension", "N_yy", "N/m")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.rim.thickness", "t_rim", "m")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.disk.thickness", "t_disk", "m")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.youngs_modulus", "E_steel", "Pa")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.density", "rho_steel", "kg/m3")
-    },
-    ParameterDef {
-        cavity: true,
-        ..p("cavity.bulk_modulus", "K_air", "Pa")
-    },
-    ParameterDef {
-        cavity: true,
-        ..p("cavity.density", "rho_air", "kg/m3")
-    },
+    p("treadband.storage_modulus", "E'", "Pa", Enters::Prestate),
+    p(
+        "treadband.loss_factor",
+        "eta",
+        "-",
+        Enters::Loss(Part::Ring),
+    ),
+    p("treadband.poisson_ratio", "nu", "-", Enters::Prestate),
+    p(
+        "treadband.density",
+        "rho",
+        "kg/m3",
+        Enters::Mass(Part::Ring),
+    ),
+    p("treadband.thickness", "h", "m", Enters::Geometry),
+    p("treadband.width", "b", "m", Enters::Geometry),
+    p("tyre.inflation_pressure", "p", "Pa", Enters::Prestate),
+    p("sidewall.radial_stiffness", "k_3", "N/m3", Enters::Prestate),
+    p(
+        "sidewall.tangential_stiffness",
+        "k_theta",
+        "N/m3",
+        Enters::Prestate,
+    ),
+    p("sidewall.axial_stiffness", "k_a", "N/m3", Enters::Prestate),
+    p("sidewall.radial_damping", "c_3", "N s/m3", Enters::Dashpot),
+    p(
+        "sidewall.tangential_damping",
+        "c_theta",
+        "N s/m3",
+        Enters::Dashpot,
+    ),
+    p("sidewall.axial_damping", "c_a", "N s/m3", Enters::Dashpot),
+    p(
+        "sidewall.mass",
+        "m_sw",
+        "kg",
+        Enters::Mass(Part::SidewallLumped),
+    ),
+    p(
+        "prestress.axial_edge_tension",
+        "N_yy",
+        "N/m",
+        Enters::Prestate,
+    ),
+    wheel("wheel.rim.thickness", "t_rim", "m", Enters::Geometry),
+    wheel("wheel.disk.thickness", "t_disk", "m", Enters::Geometry),
+    wheel("wheel.youngs_modulus", "E_steel", "Pa", Enters::Prestate),
+    wheel(
+        "wheel.density",
+        "rho_steel",
+        "kg/m3",
+        Enters::Mass(Part::Wheel),
+    ),
+    air("cavity.bulk_modulus", "K_air", "Pa", Enters::AirBulkModulus),
+    air("cavity.density", "rho_air", "kg/m3", Enters::AirDensity),
     // damping of the rim steel and of the air: zero in the paper's model, so a relative
     // perturbation of them is none; listed for configs that give them
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.loss_factor", "eta_steel", "-")
-    },
-    ParameterDef {
-        cavity: true,
-        ..p("cavity.loss_factor", "eta_air", "-")
-    },
+    wheel(
+        "wheel.loss_factor",
+        "eta_steel",
+        "-",
+        Enters::Loss(Part::Wheel),
+    ),
+    air("cavity.loss_factor", "eta_air", "-", Enters::AirLoss),
 ];
+
+/// How the matrix derivatives `dA`, `dB` (and the damping matrices' with `damped`) of an
+/// eigenvalue-derivative column were obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MatrixDerivative {
+    /// Central differences of the block matrices of the model rebuilt and re-inflated at
+    /// `p +- dp` ([`Enters::Geometry`]).
+    Rebuilt,
+    /// Central differences of the block matrices of the structure rebuilt and re-inflated at
+    /// `p +- dp` on the nominal geometry, the nominal cavity blocks kept ([`Enters::Prestate`];
+    /// a mass, loss or dashpot parameter of a spinning tyre or of the membrane sidewall).
+    Reinflated,
+    /// The nominal block matrices with the one part's contribution the parameter is a linear
+    /// factor of scaled by `1 +- dp/p` (or the air's by `1/(1 +- dp/p)`): exact, no rebuild.
+    Scaled,
+    /// The undamped `A`, `B` do not depend on it (a dashpot without `damped`): `df/dp = 0`.
+    Zero,
+    /// Not an eigenvalue derivative (whole analyses).
+    None,
+}
 
 /// How a derivative was computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -238,6 +352,9 @@ pub struct SensitivityParameter {
     pub step: f64,
     /// Method used.
     pub method: Method,
+    /// How the matrix derivatives of an eigenvalue derivative were obtained (`none` for
+    /// whole analyses).
+    pub matrices: MatrixDerivative,
     /// Seconds spent on it.
     pub time_s: f64,
     /// Of them, the seconds spent rebuilding the two perturbed designs: their block matrices
@@ -378,6 +495,223 @@ pub fn block_matrices(config: &Config, nominal: &TyreSystem) -> Result<Vec<Syste
                 .map(|b| ops.harmonic(b.harmonic.expect("cyclic blocks have a harmonic")))
                 .collect())
         }
+    }
+}
+
+/// The block matrices of `config` on the nominal system's layout for a parameter that leaves
+/// the geometry and the air as they are ([`Enters::Prestate`]): the structure rebuilt and
+/// re-inflated (the inflated state and its tangent do change), the nominal cyclic symmetry
+/// (it depends on the meshes only) and the nominal blocks' cavity matrices (`K_f`, `M_f`, `S`
+/// depend on the cavity mesh, the air and the wetted shells' geometry only) kept.
+pub fn block_matrices_on_nominal_geometry(
+    config: &Config,
+    nominal: &TyreSystem,
+) -> Result<Vec<SystemMatrices>> {
+    let structure = StructuralModel::build(config, nominal.variant)?;
+    let ps = &config.prestress;
+    match &nominal.cyclic {
+        None => {
+            let prestate = prestress::inflate(&structure, ps.enabled, ps.nonlinear, ps.load_steps)?;
+            let mass = structure.mass();
+            Ok(vec![SystemMatrices::of_model(
+                &structure,
+                &prestate,
+                &mass,
+                nominal.cavity.as_ref(),
+            )])
+        }
+        Some(sym) => {
+            let sector = structure.sector_model(sym);
+            let cp = crate::solve::cyclic::inflate(
+                &structure,
+                &sector,
+                sym,
+                ps.enabled,
+                ps.nonlinear,
+                ps.load_steps,
+            )?;
+            let matrices = SystemMatrices {
+                tangent: cp.tangent,
+                mass: sector.mass(),
+                damping: sector.damping(),
+                hysteretic: sector.hysteretic_stiffness(),
+                cavity: None,
+                gyroscopic: sector.gyroscopic(),
+            };
+            let ops = CyclicOperators::new(sym, &matrices, cp.rows);
+            use rayon::prelude::*;
+            Ok(nominal
+                .blocks
+                .par_iter()
+                .map(|b| {
+                    let mut m = ops.harmonic(b.harmonic.expect("cyclic blocks have a harmonic"));
+                    m.cavity = b.matrices.cavity.clone();
+                    m
+                })
+                .collect())
+        }
+    }
+}
+
+/// How the matrix derivatives of parameter `def` are obtained on the nominal design `base`
+/// ([`Enters`], [`MatrixDerivative`]). The exact scalings need the tyre at rest (the spin's
+/// centrifugal load and gyroscopic matrix are proportional to the mass and change the inflated
+/// state) and the spring sidewall (the membrane sidewall's own mass and loss come from the
+/// sidewall keys too); otherwise the structure is rebuilt and re-inflated.
+fn matrix_derivative(def: &ParameterDef, base: &Config, damped: bool) -> MatrixDerivative {
+    let linear_parts = base.tyre.rotation_speed == 0.0
+        && base.sidewall.model == crate::config::SidewallModel::Springs;
+    match def.enters {
+        Enters::Geometry => MatrixDerivative::Rebuilt,
+        Enters::Prestate => MatrixDerivative::Reinflated,
+        // the beads' mass given apart: the lumped masses are no longer proportional to the total
+        Enters::Mass(Part::SidewallLumped) if base.sidewall.bead_mass.is_some() => {
+            MatrixDerivative::Reinflated
+        }
+        Enters::Mass(_) | Enters::Loss(_) if linear_parts => MatrixDerivative::Scaled,
+        Enters::Mass(_) | Enters::Loss(_) => MatrixDerivative::Reinflated,
+        Enters::Dashpot if !damped => MatrixDerivative::Zero,
+        Enters::Dashpot => MatrixDerivative::Reinflated,
+        Enters::AirBulkModulus | Enters::AirDensity | Enters::AirLoss => MatrixDerivative::Scaled,
+    }
+}
+
+/// A part's matrix: its mass or its hysteretic stiffness.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PartMatrix {
+    Mass(Part),
+    Loss(Part),
+}
+
+/// The nominal parts' matrices in each nominal block (harmonic real forms on the cyclic path),
+/// built on first use: the nominal structure's sector model with only that part's elements
+/// (or only the lumped masses) assembled.
+#[derive(Default)]
+struct PartBlocks {
+    model: Option<StructuralModel>,
+    built: Vec<(PartMatrix, Vec<SparseColMat<usize, f64>>)>,
+}
+
+impl PartBlocks {
+    fn get(&mut self, system: &TyreSystem, which: PartMatrix) -> &[SparseColMat<usize, f64>] {
+        if let Some(i) = self.built.iter().position(|(w, _)| *w == which) {
+            return &self.built[i].1;
+        }
+        let whole = self.model.get_or_insert_with(|| match &system.cyclic {
+            Some(sym) => system.structure.sector_model(sym),
+            None => system.structure.clone(),
+        });
+        let mut model = whole.clone();
+        let (PartMatrix::Mass(part) | PartMatrix::Loss(part)) = which;
+        match part {
+            Part::Ring => model.parts.retain(|p| p.name == "ring"),
+            Part::Wheel => model.parts.retain(|p| p.name == "wheel"),
+            Part::SidewallLumped => model.parts.clear(),
+        }
+        if part != Part::SidewallLumped {
+            model.lumped_masses.clear();
+        }
+        let a = match which {
+            PartMatrix::Mass(_) => model.mass(),
+            PartMatrix::Loss(_) => model.hysteretic_stiffness(),
+        };
+        let blocks = match &system.cyclic {
+            None => vec![a],
+            Some(sym) => {
+                let circulant =
+                    sym.circulant_blocks(&a, Side::Structural, Side::Structural, Rows::Sector);
+                system
+                    .blocks
+                    .iter()
+                    .map(|b| circulant.harmonic(b.harmonic.expect("cyclic blocks have a harmonic")))
+                    .collect()
+            }
+        };
+        self.built.push((which, blocks));
+        &self.built[self.built.len() - 1].1
+    }
+}
+
+/// `a + factor b`.
+fn add_scaled(
+    a: &SparseColMat<usize, f64>,
+    b: &SparseColMat<usize, f64>,
+    factor: f64,
+) -> Result<SparseColMat<usize, f64>> {
+    let mut b = b.clone();
+    for v in b.val_mut() {
+        *v *= factor;
+    }
+    faer::sparse::ops::add(a.as_ref(), b.as_ref())
+        .map_err(|e| Error::Solve(format!("sparse add: {e:?}")))
+}
+
+/// The nominal block matrices at `p (1 + relative)` for a parameter that is a linear factor of
+/// one part's matrix ([`MatrixDerivative::Scaled`]): `M + relative M_part`, `H + relative
+/// H_part`, the air's `M_f / (1 + relative)` (bulk modulus), `K_f / (1 + relative)` (density)
+/// or `eta_f (1 + relative)`. Exact, so their central differences are the exact derivatives
+/// (up to `O(dp^2)` for the air's `1/p`).
+fn scaled_blocks(
+    nominal: &Nominal,
+    parts: &mut PartBlocks,
+    enters: Enters,
+    relative: f64,
+) -> Result<Vec<SystemMatrices>> {
+    let system = &nominal.system;
+    let blocks = &system.blocks;
+    let scale_air = |f: &dyn Fn(&mut AcousticMatrices)| -> Result<Vec<SystemMatrices>> {
+        blocks
+            .iter()
+            .map(|b| {
+                let mut m = b.matrices.clone();
+                let cavity = m.cavity.as_mut().ok_or_else(|| {
+                    Error::Solve("an air parameter on a block without the cavity".into())
+                })?;
+                f(cavity);
+                Ok(m)
+            })
+            .collect()
+    };
+    let inverse = 1.0 / (1.0 + relative);
+    match enters {
+        Enters::Mass(part) => {
+            let pm = parts.get(system, PartMatrix::Mass(part));
+            blocks
+                .iter()
+                .zip(pm)
+                .map(|(b, m_part)| {
+                    let mut m = b.matrices.clone();
+                    m.mass = add_scaled(&b.matrices.mass, m_part, relative)?;
+                    Ok(m)
+                })
+                .collect()
+        }
+        Enters::Loss(part) => {
+            let hm = parts.get(system, PartMatrix::Loss(part));
+            blocks
+                .iter()
+                .zip(hm)
+                .map(|(b, h_part)| {
+                    let mut m = b.matrices.clone();
+                    m.hysteretic = add_scaled(&b.matrices.hysteretic, h_part, relative)?;
+                    Ok(m)
+                })
+                .collect()
+        }
+        Enters::AirBulkModulus => scale_air(&|c| {
+            for v in c.mass.val_mut() {
+                *v *= inverse;
+            }
+        }),
+        Enters::AirDensity => scale_air(&|c| {
+            for v in c.stiffness.val_mut() {
+                *v *= inverse;
+            }
+        }),
+        Enters::AirLoss => scale_air(&|c| c.loss_factor *= 1.0 + relative),
+        Enters::Geometry | Enters::Prestate | Enters::Dashpot => Err(Error::Solve(
+            "internal: the matrices of this parameter are rebuilt, not scaled".into(),
+        )),
     }
 }
 
@@ -753,12 +1087,12 @@ pub fn sensitivity_analysis(
         // both perturbed designs must be valid
         config_at(&base, d.key, nominal + step)?;
         config_at(&base, d.key, nominal - step)?;
-        let method = if d.prestate_only || options.method == MethodChoice::Whole {
-            Method::Whole
+        let (method, matrices) = if options.method == MethodChoice::Whole {
+            (Method::Whole, MatrixDerivative::None)
         } else {
-            Method::Eigen
+            (Method::Eigen, matrix_derivative(d, &base, options.damped))
         };
-        plan.push((*d, nominal, step, method));
+        plan.push((*d, nominal, step, method, matrices));
     }
     // the nominal design: enough modes to pass f_max
     let mut count = 40;
@@ -804,12 +1138,52 @@ pub fn sensitivity_analysis(
     let bar = crate::progress::stage_with_length("parameters", plan.len() as u64);
     let mut columns = Vec::new();
     let mut params = Vec::new();
-    for (d, value, step, method) in &plan {
+    // the nominal parts' block matrices the scaled derivatives need, built on first use
+    let mut parts = PartBlocks::default();
+    for (d, value, step, method, matrices) in &plan {
         let t = Instant::now();
         let plus = config_at(&base, d.key, value + step)?;
         let minus = config_at(&base, d.key, value - step)?;
         let ((freq, damp), rebuild_s) = match method {
-            Method::Eigen => eigen_column(&nominal, &plus, &minus, *step, options.damped)?,
+            Method::Eigen => {
+                let t_rebuild = Instant::now();
+                let relative = step / value;
+                let perturbed = match matrices {
+                    MatrixDerivative::Zero => None,
+                    MatrixDerivative::Scaled => Some((
+                        scaled_blocks(&nominal, &mut parts, d.enters, relative)?,
+                        scaled_blocks(&nominal, &mut parts, d.enters, -relative)?,
+                    )),
+                    MatrixDerivative::Rebuilt | MatrixDerivative::None => {
+                        let (mp, mm) = rayon::join(
+                            || block_matrices(&plus, &nominal.system),
+                            || block_matrices(&minus, &nominal.system),
+                        );
+                        Some((mp?, mm?))
+                    }
+                    MatrixDerivative::Reinflated => {
+                        let (mp, mm) = rayon::join(
+                            || block_matrices_on_nominal_geometry(&plus, &nominal.system),
+                            || block_matrices_on_nominal_geometry(&minus, &nominal.system),
+                        );
+                        Some((mp?, mm?))
+                    }
+                };
+                let rebuild_s = t_rebuild.elapsed().as_secs_f64();
+                match perturbed {
+                    None => (
+                        (
+                            vec![Some(0.0); nominal.members.len()],
+                            vec![None; nominal.members.len()],
+                        ),
+                        rebuild_s,
+                    ),
+                    Some((mp, mm)) => (
+                        eigen_column(&nominal, &mp, &mm, *step, options.damped)?,
+                        rebuild_s,
+                    ),
+                }
+            }
             Method::Whole => whole_column(&nominal, &plus, &minus, *step, count, options)?,
         };
         // normalize: (p / f) df/dp and (p / zeta) dzeta/dp
@@ -834,6 +1208,7 @@ pub fn sensitivity_analysis(
             nominal: *value,
             step: *step,
             method: *method,
+            matrices: *matrices,
             time_s: t.elapsed().as_secs_f64(),
             rebuild_s,
         });
@@ -879,21 +1254,15 @@ type Column = (Vec<Option<f64>>, Vec<Option<f64>>);
 /// their whole analyses).
 type TimedColumn = (Column, f64);
 
-/// `df/dp` and `dzeta/dp` of every nominal mode by eigenvalue derivatives (module docs).
+/// `df/dp` and `dzeta/dp` of every nominal mode by eigenvalue derivatives (module docs), from
+/// the block matrices at `p + dp` (`mp`) and `p - dp` (`mm`).
 fn eigen_column(
     nominal: &Nominal,
-    plus: &Config,
-    minus: &Config,
+    mp: &[SystemMatrices],
+    mm: &[SystemMatrices],
     step: f64,
     damped: bool,
-) -> Result<TimedColumn> {
-    let t_rebuild = Instant::now();
-    let (mp, mm) = rayon::join(
-        || block_matrices(plus, &nominal.system),
-        || block_matrices(minus, &nominal.system),
-    );
-    let (mp, mm) = (mp?, mm?);
-    let rebuild_s = t_rebuild.elapsed().as_secs_f64();
+) -> Result<Column> {
     use rayon::prelude::*;
     // the complex eigenvalues of the perturbed reduced models, once per block that holds a
     // nominal mode (the modes of one block share them)
@@ -950,7 +1319,7 @@ fn eigen_column(
         freq.push(f);
         damp.push(z);
     }
-    Ok(((freq, damp), rebuild_s))
+    Ok((freq, damp))
 }
 
 /// `df/dp` and `dzeta/dp` of every nominal mode by central differences of whole analyses.
@@ -1100,10 +1469,17 @@ impl SensitivityReport {
                 p.key,
                 p.symbol,
                 p.nominal,
-                match p.method {
-                    Method::Eigen =>
-                        "eigenvalue derivative (central differences of the assembled matrices)",
-                    Method::Whole => "central differences of whole analyses",
+                match (p.method, p.matrices) {
+                    (Method::Whole, _) | (_, MatrixDerivative::None) =>
+                        "central differences of whole analyses",
+                    (_, MatrixDerivative::Rebuilt) =>
+                        "eigenvalue derivative, matrices of the rebuilt model",
+                    (_, MatrixDerivative::Reinflated) =>
+                        "eigenvalue derivative, matrices of the re-inflated structure",
+                    (_, MatrixDerivative::Scaled) =>
+                        "eigenvalue derivative, exact scaling of one part's matrix",
+                    (_, MatrixDerivative::Zero) =>
+                        "eigenvalue derivative, A and B independent of it (zero)",
                 },
                 p.step,
                 p.time_s,

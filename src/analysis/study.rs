@@ -188,6 +188,10 @@ pub struct StudySpec {
     pub min_mac: f64,
     /// FRF peak levels per run (`--frf`, [`super::study_frf`]).
     pub frf: Vec<FrfPeakSpec>,
+    /// Exact modes (`--exact`, as `tyrering modes --exact`): `None` on the cyclic path only,
+    /// `Some(true)` on both paths, `Some(false)` the reduced model's values. Applied to the
+    /// nominal design and every run ([`Config::exact_modes`]).
+    pub exact: Option<bool>,
 }
 
 impl Default for StudySpec {
@@ -203,6 +207,7 @@ impl Default for StudySpec {
             solver: SolverChoice::Auto,
             min_mac: 0.5,
             frf: Vec::new(),
+            exact: None,
         }
     }
 }
@@ -442,13 +447,16 @@ pub fn run_configs(base: &Config, spec: &StudySpec, points: &[Vec<f64>]) -> Resu
         .enumerate()
         .map(|(r, p)| {
             let o = run_overrides(spec, p);
-            config_with(base, &o, spec.solver).map_err(|e| {
+            let mut c = config_with(base, &o, spec.solver).map_err(|e| {
                 Error::Input(format!(
                     "run {} ({}): {e}; choose values inside the key's valid range",
                     r + 1,
                     o.join(", ")
                 ))
-            })
+            })?;
+            // not a file key: the TOML round trip of `config_with` drops it
+            c.exact_modes = spec.exact;
+            Ok(c)
         })
         .collect()
 }
@@ -597,6 +605,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
     let configs = run_configs(base, spec, &points)?;
     let mut nominal_config = base.clone();
     nominal_config.solver = spec.solver;
+    nominal_config.exact_modes = spec.exact;
     let nominal_system = TyreSystem::build(
         &nominal_config,
         spec.variant,

@@ -899,6 +899,7 @@ fn run(cli: Cli) -> Result<()> {
                     .iter()
                     .map(|s| tyrering::analysis::study_frf::FrfPeakSpec::parse(s))
                     .collect::<Result<Vec<_>>>()?,
+                exact: solver.exact.0,
             };
             spec.check()?;
             if plot.is_some() {
