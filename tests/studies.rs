@@ -149,8 +149,9 @@ fn worst_absolute(eigen: &SensitivityReport, whole: &SensitivityReport) -> f64 {
 #[test]
 fn scaled_and_reinflated_matrix_derivatives_match_whole_analyses_on_the_full_model() {
     // the densities and the air's density by the exact scaling of one part's nominal block
-    // matrix (no rebuild), the pressure and N_yy by the structure re-inflated on the nominal
-    // geometry (their effect is the prestate's alone), each against two complete analyses
+    // matrix, the pressure and N_yy by the nominal sector model re-inflated with the changed
+    // loads (their effect is the prestate's alone): no rebuild; each against two complete
+    // analyses
     let config = Config::paper_default();
     let params = [
         "treadband.density",
@@ -173,21 +174,11 @@ fn scaled_and_reinflated_matrix_derivatives_match_whole_analyses_on_the_full_mod
             MatrixDerivative::Scaled,
             MatrixDerivative::Scaled,
             MatrixDerivative::Scaled,
-            MatrixDerivative::Reinflated,
-            MatrixDerivative::Reinflated,
+            MatrixDerivative::ReinflatedInPlace,
+            MatrixDerivative::ReinflatedInPlace,
         ]
     );
     assert!(eigen.parameters.iter().all(|p| p.method == Method::Eigen));
-    // no rebuild for the scaled ones: a fraction of one re-inflation's time
-    let reinflate = eigen.parameters[4].rebuild_s;
-    for p in &eigen.parameters[..4] {
-        assert!(
-            p.rebuild_s < 0.5 * reinflate,
-            "{}: {} s vs {reinflate} s",
-            p.key,
-            p.rebuild_s
-        );
-    }
     let whole = sensitivity_analysis(
         &config,
         &options(Variant::Full, &params, MethodChoice::Whole),
@@ -196,8 +187,10 @@ fn scaled_and_reinflated_matrix_derivatives_match_whole_analyses_on_the_full_mod
     let (worst, compared) = worst_relative(&eigen, &whole, 0.05);
     eprintln!("scaled/reinflated vs whole: worst relative {worst:.3e} over {compared}, worst absolute {:.3e}", worst_absolute(&eigen, &whole));
     assert!(compared >= 30, "{compared}");
-    assert!(worst < 1e-2, "worst relative difference {worst:.3e}");
-    assert!(worst_absolute(&eigen, &whole) < 1.5e-3);
+    // measured: 1.0e-6 relative, 4.7e-7 absolute (the whole analyses' exact modes differ by
+    // the step's O(dp^2)); the issue asks 1 %
+    assert!(worst < 1e-5, "worst relative difference {worst:.3e}");
+    assert!(worst_absolute(&eigen, &whole) < 5e-6);
     // independent bounds (Rayleigh's quotient of the conservative part): a parameter that only
     // scales a mass matrix (or the air's density, which scales K_f by 1/rho and so only
     // softens) can never raise a frequency, and lowers it at most as 1/sqrt(p): -1/2 <= S <= 0;

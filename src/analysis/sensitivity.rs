@@ -29,6 +29,11 @@
 //!     tangent with it, so `dA` carries the prestate's change): the structure rebuilt and
 //!     re-inflated at `p +- dp` on the nominal geometry, the nominal cavity blocks and cyclic
 //!     symmetry kept;
+//!   - `reinflated-in-place` (the sidewall springs' stiffnesses, the pressure, `N_yy`, on the
+//!     cyclic path with the nonlinear prestate): each is a linear factor of the nominal sector
+//!     model's own data (the links' constants, the follower pressure, the edge loads), so that
+//!     model is changed in place and re-inflated, and only its tangent's harmonic blocks are
+//!     new; no rebuild;
 //!   - `scaled` (a density, the sidewall mass, a loss factor, the air's bulk modulus and
 //!     density, at rest with the spring sidewall): the parameter is a linear factor of one
 //!     part's matrix, which does not enter the inflated state, so the perturbed blocks are the
@@ -253,6 +258,12 @@ pub enum MatrixDerivative {
     /// `p +- dp` on the nominal geometry, the nominal cavity blocks kept ([`Enters::Prestate`];
     /// a mass, loss or dashpot parameter of a spinning tyre or of the membrane sidewall).
     Reinflated,
+    /// The nominal sector model with the parameter changed in its own data (the sidewall
+    /// springs' constants, the follower pressure, the edge loads of `N_yy`; each a linear
+    /// factor of it), re-inflated at `p +- dp`; only the tangent changes. No rebuild (the
+    /// cyclic path with the nonlinear prestate and the spring sidewall; else
+    /// [`MatrixDerivative::Reinflated`]).
+    ReinflatedInPlace,
     /// The nominal block matrices with the one part's contribution the parameter is a linear
     /// factor of scaled by `1 +- dp/p` (or the air's by `1/(1 +- dp/p)`): exact, no rebuild.
     Scaled,
@@ -561,19 +572,115 @@ pub fn block_matrices_on_nominal_geometry(
 fn matrix_derivative(def: &ParameterDef, base: &Config, damped: bool) -> MatrixDerivative {
     let linear_parts = base.tyre.rotation_speed == 0.0
         && base.sidewall.model == crate::config::SidewallModel::Springs;
+    let in_place = base.sidewall.model == crate::config::SidewallModel::Springs
+        && base.prestress.enabled
+        && base.prestress.nonlinear
+        && base.solver != SolverChoice::ThreeD
+        && in_place_change(def.key, base).is_some();
     match def.enters {
         Enters::Geometry => MatrixDerivative::Rebuilt,
+        Enters::Prestate if in_place => MatrixDerivative::ReinflatedInPlace,
         Enters::Prestate => MatrixDerivative::Reinflated,
         // the beads' mass given apart: the lumped masses are no longer proportional to the total
         Enters::Mass(Part::SidewallLumped) if base.sidewall.bead_mass.is_some() => {
             MatrixDerivative::Reinflated
         }
+        // without damping the loss factors and dashpots enter neither A nor B
+        Enters::Dashpot | Enters::Loss(_) | Enters::AirLoss if !damped => MatrixDerivative::Zero,
         Enters::Mass(_) | Enters::Loss(_) if linear_parts => MatrixDerivative::Scaled,
         Enters::Mass(_) | Enters::Loss(_) => MatrixDerivative::Reinflated,
-        Enters::Dashpot if !damped => MatrixDerivative::Zero,
         Enters::Dashpot => MatrixDerivative::Reinflated,
         Enters::AirBulkModulus | Enters::AirDensity | Enters::AirLoss => MatrixDerivative::Scaled,
     }
+}
+
+/// A prestate parameter that is a linear factor of some of the structural model's own data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum InPlace {
+    /// One direction of every sidewall spring: `k_dir` times the link's tributary area
+    /// (Section 3.3).
+    Spring(usize),
+    /// The follower pressure, and with it the edge loads of `N_yy = p h_s / 2` (Eq. 28) when
+    /// the config does not give `N_yy`.
+    Pressure { with_edge_tension: bool },
+    /// The edge loads `N_yy` times each edge node's tributary length (Eq. 28).
+    EdgeTension,
+}
+
+fn in_place_change(key: &str, base: &Config) -> Option<InPlace> {
+    match key {
+        "sidewall.radial_stiffness" => Some(InPlace::Spring(0)),
+        "sidewall.tangential_stiffness" => Some(InPlace::Spring(1)),
+        "sidewall.axial_stiffness" => Some(InPlace::Spring(2)),
+        "tyre.inflation_pressure" => Some(InPlace::Pressure {
+            with_edge_tension: base.prestress.axial_edge_tension.is_none(),
+        }),
+        "prestress.axial_edge_tension" => Some(InPlace::EdgeTension),
+        _ => None,
+    }
+}
+
+/// The block matrices at `p (1 + relative)` of a [`MatrixDerivative::ReinflatedInPlace`]
+/// parameter: the nominal sector model with the change, re-inflated on the `n = 0` harmonic,
+/// the tangent's harmonic blocks; the mass, damping, hysteretic and cavity blocks are the
+/// nominal ones (none of them depends on the springs' stiffness or on the loads).
+fn reinflated_in_place(
+    system: &TyreSystem,
+    sector: &StructuralModel,
+    change: InPlace,
+    base: &Config,
+    relative: f64,
+) -> Result<Vec<SystemMatrices>> {
+    let sym = system.cyclic.as_ref().ok_or_else(|| {
+        Error::Solve("internal: an in-place re-inflation needs the cyclic path".into())
+    })?;
+    let factor = 1.0 + relative;
+    let mut model = sector.clone();
+    let scale_edge_loads = |m: &mut StructuralModel| {
+        for f in &mut m.edge_loads {
+            *f *= factor;
+        }
+    };
+    match change {
+        InPlace::Spring(direction) => {
+            let scale = |c: &mut crate::element::spring::DirectionalConstants| match direction {
+                0 => c.radial *= factor,
+                1 => c.tangential *= factor,
+                _ => c.axial *= factor,
+            };
+            for link in &mut model.links {
+                scale(&mut link.stiffness);
+            }
+            scale(&mut model.sidewall.stiffness);
+        }
+        InPlace::Pressure { with_edge_tension } => {
+            model.pressure *= factor;
+            if with_edge_tension {
+                scale_edge_loads(&mut model);
+            }
+        }
+        InPlace::EdgeTension => scale_edge_loads(&mut model),
+    }
+    let ps = &base.prestress;
+    let cp = crate::solve::cyclic::inflate(
+        &system.structure,
+        &model,
+        sym,
+        ps.enabled,
+        ps.nonlinear,
+        ps.load_steps,
+    )?;
+    let tangent = sym.circulant_blocks(&cp.tangent, Side::Structural, Side::Structural, cp.rows);
+    use rayon::prelude::*;
+    Ok(system
+        .blocks
+        .par_iter()
+        .map(|b| {
+            let mut m = b.matrices.clone();
+            m.tangent = tangent.harmonic(b.harmonic.expect("cyclic blocks have a harmonic"));
+            m
+        })
+        .collect())
 }
 
 /// A part's matrix: its mass or its hysteretic stiffness.
@@ -593,15 +700,19 @@ struct PartBlocks {
 }
 
 impl PartBlocks {
+    /// The nominal structure's sector model (the cyclic path) or the structure (3-D).
+    fn model(&mut self, system: &TyreSystem) -> &StructuralModel {
+        self.model.get_or_insert_with(|| match &system.cyclic {
+            Some(sym) => system.structure.sector_model(sym),
+            None => system.structure.clone(),
+        })
+    }
+
     fn get(&mut self, system: &TyreSystem, which: PartMatrix) -> &[SparseColMat<usize, f64>] {
         if let Some(i) = self.built.iter().position(|(w, _)| *w == which) {
             return &self.built[i].1;
         }
-        let whole = self.model.get_or_insert_with(|| match &system.cyclic {
-            Some(sym) => system.structure.sector_model(sym),
-            None => system.structure.clone(),
-        });
-        let mut model = whole.clone();
+        let mut model = self.model(system).clone();
         let (PartMatrix::Mass(part) | PartMatrix::Loss(part)) = which;
         match part {
             Part::Ring => model.parts.retain(|p| p.name == "ring"),
@@ -1141,6 +1252,11 @@ pub fn sensitivity_analysis(
     // the nominal parts' block matrices the scaled derivatives need, built on first use
     let mut parts = PartBlocks::default();
     for (d, value, step, method, matrices) in &plan {
+        // `--solver auto` on a model that is not periodic took the 3-D path
+        let matrices = &match (*matrices, nominal.system.cyclic.is_some()) {
+            (MatrixDerivative::ReinflatedInPlace, false) => MatrixDerivative::Reinflated,
+            (m, _) => m,
+        };
         let t = Instant::now();
         let plus = config_at(&base, d.key, value + step)?;
         let minus = config_at(&base, d.key, value - step)?;
@@ -1158,6 +1274,33 @@ pub fn sensitivity_analysis(
                         let (mp, mm) = rayon::join(
                             || block_matrices(&plus, &nominal.system),
                             || block_matrices(&minus, &nominal.system),
+                        );
+                        Some((mp?, mm?))
+                    }
+                    MatrixDerivative::ReinflatedInPlace => {
+                        let change = in_place_change(d.key, &base).ok_or_else(|| {
+                            Error::Solve(format!("internal: {} has no in-place change", d.key))
+                        })?;
+                        let sector = parts.model(&nominal.system);
+                        let (mp, mm) = rayon::join(
+                            || {
+                                reinflated_in_place(
+                                    &nominal.system,
+                                    sector,
+                                    change,
+                                    &base,
+                                    relative,
+                                )
+                            },
+                            || {
+                                reinflated_in_place(
+                                    &nominal.system,
+                                    sector,
+                                    change,
+                                    &base,
+                                    -relative,
+                                )
+                            },
                         );
                         Some((mp?, mm?))
                     }
@@ -1476,6 +1619,8 @@ impl SensitivityReport {
                         "eigenvalue derivative, matrices of the rebuilt model",
                     (_, MatrixDerivative::Reinflated) =>
                         "eigenvalue derivative, matrices of the re-inflated structure",
+                    (_, MatrixDerivative::ReinflatedInPlace) =>
+                        "eigenvalue derivative, tangent of the re-inflated nominal sector",
                     (_, MatrixDerivative::Scaled) =>
                         "eigenvalue derivative, exact scaling of one part's matrix",
                     (_, MatrixDerivative::Zero) =>
