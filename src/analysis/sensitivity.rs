@@ -60,7 +60,7 @@ use std::time::Instant;
 use faer::linalg::solvers::{Solve, SolveCore};
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Conj, Mat};
+use faer::{c64, Conj, Mat};
 use serde::{Deserialize, Serialize};
 
 use super::modal::spmm;
@@ -893,7 +893,19 @@ struct EntryModes {
     ybx: Mat<f64>,
     /// Exact eigenvalue.
     lambda: f64,
-    complex: Vec<faer::c64>,
+    /// The exact damped eigenpair (`damped`).
+    damped: Option<DampedPair>,
+}
+
+/// The exact complex eigenvalue `s` of a (possibly double) mode of a block's damped u-p
+/// equations `T(s) x = (A + j H + s C + s^2 B) x = 0` ([`crate::solve::refine`]), with its
+/// right and left eigenvectors `X`, `Y` (`T(s) X = 0`, `Y^T T(s) = 0`) and `Y^T T'(s) X`,
+/// `T'(s) = 2 s B + C`.
+struct DampedPair {
+    s: c64,
+    x: Mat<c64>,
+    y: Mat<c64>,
+    slope: Mat<c64>,
 }
 
 fn entry_modes(system: &TyreSystem, solved: &super::modes::SolvedModes) -> Result<Vec<EntryModes>> {
@@ -910,16 +922,22 @@ fn entry_modes(system: &TyreSystem, solved: &super::modes::SolvedModes) -> Resul
             let block = members[0].block;
             let (x, y, lambda) = refine(system, block, &q, w * w)?;
             let (_, bx) = apply_pencil(&system.blocks[block].matrices, &x);
+            let damped = match solved.complex[r].iter().flatten().next() {
+                Some(c) => Some(refine_damped(
+                    &system.blocks[block].matrices,
+                    c.eigenvalue,
+                    &x,
+                    &y,
+                )?),
+                None => None,
+            };
             Ok(EntryModes {
                 block,
                 ybx: left_product(&y, &bx),
                 x,
                 y,
                 lambda,
-                complex: solved.complex[r]
-                    .iter()
-                    .filter_map(|c| c.as_ref().map(|c| c.eigenvalue))
-                    .collect(),
+                damped,
             })
         })
         .collect()
@@ -1114,17 +1132,263 @@ fn transpose_b(m: &SystemMatrices, y: &Mat<f64>) -> Mat<f64> {
     out
 }
 
-/// The complex eigenvalue among `eigenvalues` (of a perturbed reduced model) nearest `s0`.
-fn nearest_complex(eigenvalues: &[faer::c64], s0: faer::c64) -> Result<faer::c64> {
-    eigenvalues
-        .iter()
-        .copied()
-        .min_by(|a, b| (*a - s0).norm().total_cmp(&(*b - s0).norm()))
-        .ok_or_else(|| Error::Solve("no complex mode in the perturbed reduced model".into()))
+/// `d zeta` of `zeta = -Re s / |s|` for an eigenvalue change `ds`:
+/// `d zeta = -Im s (Im s dRe s - Re s dIm s) / |s|^3`.
+fn damping_ratio_derivative(s: c64, ds: c64) -> f64 {
+    let n = s.norm();
+    -s.im * (s.im * ds.re - s.re * ds.im) / (n * n * n)
 }
 
-fn damping_ratio(s: faer::c64) -> f64 {
-    -s.re / s.norm()
+/// `(C + G) x_s` and `H x` (`[H x_s; eta_f K_f x_p]`) of a block for real block vectors.
+fn damping_products(m: &SystemMatrices, x: &Mat<f64>) -> (Mat<f64>, Mat<f64>) {
+    let ns = m.mass.nrows();
+    let xs = x.get(0..ns, ..).to_owned();
+    let mut cx = Mat::<f64>::zeros(x.nrows(), x.ncols());
+    let mut hx = Mat::<f64>::zeros(x.nrows(), x.ncols());
+    let mut top = spmm(&m.damping, &xs);
+    if let Some(g) = &m.gyroscopic {
+        top += spmm(g, &xs);
+    }
+    cx.get_mut(0..ns, ..).copy_from(&top);
+    hx.get_mut(0..ns, ..).copy_from(spmm(&m.hysteretic, &xs));
+    if let Some(c) = &m.cavity {
+        let xp = x.get(ns.., ..).to_owned();
+        hx.get_mut(ns.., ..)
+            .copy_from(spmm(&c.stiffness, &xp) * c.loss_factor);
+    }
+    (cx, hx)
+}
+
+/// `T(s) X` and `T'(s) X = (2 s B + C) X` of a block's damped u-p equations for complex
+/// block vectors `X` (module docs of [`crate::solve::refine`]).
+fn apply_quadratic_and_slope(m: &SystemMatrices, s: c64, x: &Mat<c64>) -> (Mat<c64>, Mat<c64>) {
+    let re = Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)].re);
+    let im = Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)].im);
+    let (ar, br) = apply_pencil(m, &re);
+    let (ai, bi) = apply_pencil(m, &im);
+    let (cr, hr) = damping_products(m, &re);
+    let (ci, hi) = damping_products(m, &im);
+    let j = c64::new(0.0, 1.0);
+    let two_s = s * c64::new(2.0, 0.0);
+    let mut t = Mat::<c64>::zeros(x.nrows(), x.ncols());
+    let mut slope = Mat::<c64>::zeros(x.nrows(), x.ncols());
+    for c in 0..x.ncols() {
+        for i in 0..x.nrows() {
+            let a = c64::new(ar[(i, c)], ai[(i, c)]);
+            let b = c64::new(br[(i, c)], bi[(i, c)]);
+            let cc = c64::new(cr[(i, c)], ci[(i, c)]);
+            let h = c64::new(hr[(i, c)], hi[(i, c)]);
+            t[(i, c)] = a + j * h + s * cc + s * s * b;
+            slope[(i, c)] = two_s * b + cc;
+        }
+    }
+    (t, slope)
+}
+
+/// `T(s) X`.
+fn apply_quadratic(m: &SystemMatrices, s: c64, x: &Mat<c64>) -> Mat<c64> {
+    apply_quadratic_and_slope(m, s, x).0
+}
+
+/// Complex triplets of a real sparse matrix placed at `(r0, c0)` with factor `scale`.
+fn push_complex(
+    out: &mut Vec<Triplet<usize, usize, c64>>,
+    a: &SparseColMat<usize, f64>,
+    r0: usize,
+    c0: usize,
+    scale: c64,
+    transpose: bool,
+) {
+    let mut real = Vec::new();
+    push_triplets(&mut real, a, r0, c0, 1.0, transpose);
+    out.extend(
+        real.into_iter()
+            .map(|t| Triplet::new(t.row, t.col, scale * c64::new(t.val, 0.0))),
+    );
+}
+
+/// `T(sigma)` of a block's damped u-p equations as one complex sparse matrix:
+/// `[K_T + j H + sigma (C + G) + sigma^2 M, -S; sigma^2 S^T, (1 + j eta_f) K_f + sigma^2 M_f]`.
+fn damped_pencil(m: &SystemMatrices, sigma: c64) -> Result<SparseColMat<usize, c64>> {
+    let ns = m.mass.nrows();
+    let nf = m.cavity.as_ref().map_or(0, |c| c.mass.nrows());
+    let one = c64::new(1.0, 0.0);
+    let mut t = Vec::new();
+    push_complex(&mut t, &m.tangent, 0, 0, one, false);
+    push_complex(&mut t, &m.hysteretic, 0, 0, c64::new(0.0, 1.0), false);
+    push_complex(&mut t, &m.damping, 0, 0, sigma, false);
+    if let Some(g) = &m.gyroscopic {
+        push_complex(&mut t, g, 0, 0, sigma, false);
+    }
+    push_complex(&mut t, &m.mass, 0, 0, sigma * sigma, false);
+    if let Some(c) = &m.cavity {
+        push_complex(&mut t, &c.coupling, 0, ns, -one, false);
+        push_complex(
+            &mut t,
+            &c.stiffness,
+            ns,
+            ns,
+            c64::new(1.0, c.loss_factor),
+            false,
+        );
+        push_complex(&mut t, &c.mass, ns, ns, sigma * sigma, false);
+        push_complex(&mut t, &c.coupling, ns, 0, sigma * sigma, true);
+    }
+    SparseColMat::try_new_from_triplets(ns + nf, ns + nf, &t)
+        .map_err(|e| Error::Solve(format!("damped block matrix: {e:?}")))
+}
+
+/// Orthonormalizes the columns of a complex matrix (Gram-Schmidt, Hermitian products).
+fn orthonormalize_complex(v: &mut Mat<c64>) {
+    for j in 0..v.ncols() {
+        for k in 0..j {
+            let mut dot = c64::new(0.0, 0.0);
+            for i in 0..v.nrows() {
+                dot += v[(i, k)].conj() * v[(i, j)];
+            }
+            for i in 0..v.nrows() {
+                let vik = v[(i, k)];
+                v[(i, j)] -= dot * vik;
+            }
+        }
+        let n = (0..v.nrows())
+            .map(|i| v[(i, j)].norm_sqr())
+            .sum::<f64>()
+            .sqrt();
+        if n > 0.0 {
+            for i in 0..v.nrows() {
+                v[(i, j)] /= c64::new(n, 0.0);
+            }
+        }
+    }
+}
+
+/// The exact damped eigenpair of a mode: inverse iteration on `T(sigma)` (and its transpose
+/// for the left vectors), `X <- T(sigma)^-1 T'(sigma) X`, from the exact undamped right and
+/// left vectors, at the shift `sigma` of the matched complex mode; the eigenvalue is the root
+/// nearest `sigma` of `trace(Y^T T(s) X) = 0`, a scalar quadratic in `s` (the two-sided
+/// Rayleigh functional, Lancaster 1966 "Lambda-matrices and vibrating systems", Sec. 7.5).
+/// The derivative of the eigenvalue is then `ds = -trace((Y^T T'(s) X)^-1 Y^T dT(s) X) / d`
+/// (Lancaster 1964 for a simple eigenvalue of a lambda-matrix; Adhikari 2000, "Calculation of
+/// derivative of complex modes using classical normal modes", Comput. Struct. 77, for the
+/// non-proportionally damped structure).
+fn refine_damped(
+    m: &SystemMatrices,
+    sigma: c64,
+    x0: &Mat<f64>,
+    y0: &Mat<f64>,
+) -> Result<DampedPair> {
+    let t = damped_pencil(m, sigma)?;
+    let symbolic = SymbolicLu::try_new(t.symbolic())
+        .map_err(|e| Error::Solve(format!("symbolic LU: {e:?}")))?;
+    let lu = Lu::try_new_with_symbolic(symbolic, t.as_ref())
+        .map_err(|e| Error::Solve(format!("LU of the damped block: {e:?}")))?;
+    let complex =
+        |a: &Mat<f64>| Mat::<c64>::from_fn(a.nrows(), a.ncols(), |i, j| c64::new(a[(i, j)], 0.0));
+    let mut x = complex(x0);
+    let mut y = complex(y0);
+    orthonormalize_complex(&mut x);
+    orthonormalize_complex(&mut y);
+    let transposed = |m: &SystemMatrices| -> SystemMatrices {
+        let tr = |a: &SparseColMat<usize, f64>| {
+            a.as_ref().transpose().to_col_major().expect("transpose")
+        };
+        SystemMatrices {
+            tangent: tr(&m.tangent),
+            mass: tr(&m.mass),
+            damping: tr(&m.damping),
+            hysteretic: tr(&m.hysteretic),
+            cavity: None,
+            gyroscopic: m.gyroscopic.as_ref().map(tr),
+        }
+    };
+    // the left vectors' slope T'(sigma)^T Y: the transposed structural matrices, and the
+    // u-p coupling's transposed pattern by hand below
+    let mt = transposed(m);
+    let ns = m.mass.nrows();
+    let slope_transposed = |y: &Mat<c64>| -> Mat<c64> {
+        // T'(s)^T = [2 s M^T + (C + G)^T, 2 s S; 0, 2 s M_f^T]
+        let mut structural = SystemMatrices {
+            cavity: None,
+            ..mt.clone()
+        };
+        structural.cavity = None;
+        let ys = y.get(0..ns, ..).to_owned();
+        let (_, mut out_s) = apply_quadratic_and_slope(&structural, sigma, &ys);
+        let mut out = Mat::<c64>::zeros(y.nrows(), y.ncols());
+        if let Some(c) = &m.cavity {
+            let yp = y.get(ns.., ..).to_owned();
+            let re = Mat::<f64>::from_fn(yp.nrows(), yp.ncols(), |i, j| yp[(i, j)].re);
+            let im = Mat::<f64>::from_fn(yp.nrows(), yp.ncols(), |i, j| yp[(i, j)].im);
+            let (sr, si) = (spmm(&c.coupling, &re), spmm(&c.coupling, &im));
+            let (fr, fi) = (spmm(&c.mass, &re), spmm(&c.mass, &im));
+            let two_s = sigma * c64::new(2.0, 0.0);
+            for k in 0..y.ncols() {
+                for i in 0..ns {
+                    out_s[(i, k)] += two_s * c64::new(sr[(i, k)], si[(i, k)]);
+                }
+                for i in 0..yp.nrows() {
+                    out[(ns + i, k)] = two_s * c64::new(fr[(i, k)], fi[(i, k)]);
+                }
+            }
+        }
+        out.get_mut(0..ns, ..).copy_from(&out_s);
+        out
+    };
+    let mut s = sigma;
+    for _ in 0..8 {
+        let (_, sx) = apply_quadratic_and_slope(m, sigma, &x);
+        let mut nx = sx;
+        lu.solve_in_place_with_conj(Conj::No, nx.as_mut());
+        orthonormalize_complex(&mut nx);
+        x = nx;
+        let mut ny = slope_transposed(&y);
+        lu.solve_transpose_in_place_with_conj(Conj::No, ny.as_mut());
+        orthonormalize_complex(&mut ny);
+        y = ny;
+        // trace(Y^T T(s) X) = a s^2 + b s + c
+        let re = Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)].re);
+        let im = Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)].im);
+        let (ar, br) = apply_pencil(m, &re);
+        let (ai, bi) = apply_pencil(m, &im);
+        let (cr, hr) = damping_products(m, &re);
+        let (ci, hi) = damping_products(m, &im);
+        let jm = c64::new(0.0, 1.0);
+        let mut coef = [c64::new(0.0, 0.0); 3];
+        for k in 0..x.ncols() {
+            for i in 0..x.nrows() {
+                let yk = y[(i, k)];
+                coef[0] += yk * c64::new(br[(i, k)], bi[(i, k)]);
+                coef[1] += yk * c64::new(cr[(i, k)], ci[(i, k)]);
+                coef[2] +=
+                    yk * (c64::new(ar[(i, k)], ai[(i, k)]) + jm * c64::new(hr[(i, k)], hi[(i, k)]));
+            }
+        }
+        let [a, b, c] = coef;
+        let root = (b * b - c64::new(4.0, 0.0) * a * c).sqrt();
+        let two_a = a * c64::new(2.0, 0.0);
+        let r1 = (-b + root) / two_a;
+        let r2 = (-b - root) / two_a;
+        let next = if (r1 - sigma).norm() <= (r2 - sigma).norm() {
+            r1
+        } else {
+            r2
+        };
+        let done = (next - s).norm() <= 1e-13 * s.norm();
+        s = next;
+        if done {
+            break;
+        }
+    }
+    if !(s.re.is_finite() && s.im.is_finite() && (s - sigma).norm() < 1e-2 * sigma.norm()) {
+        return Err(Error::Solve(format!(
+            "inverse iteration of the damped mode at {:.3} Hz left it",
+            sigma.norm() / std::f64::consts::TAU
+        )));
+    }
+    let (_, tx) = apply_quadratic_and_slope(m, s, &x);
+    let slope = y.transpose() * &tx;
+    Ok(DampedPair { s, x, y, slope })
 }
 
 /// The sensitivity table of `config` (module docs).
@@ -1407,30 +1671,6 @@ fn eigen_column(
     damped: bool,
 ) -> Result<Column> {
     use rayon::prelude::*;
-    // the complex eigenvalues of the perturbed reduced models, once per block that holds a
-    // nominal mode (the modes of one block share them)
-    let used: Vec<bool> = (0..nominal.system.blocks.len())
-        .map(|b| damped && nominal.members.iter().any(|m| m.block == b))
-        .collect();
-    let complex: Vec<Option<(Vec<faer::c64>, Vec<faer::c64>)>> = nominal
-        .system
-        .blocks
-        .par_iter()
-        .zip(mp.par_iter().zip(mm.par_iter()))
-        .zip(&used)
-        .map(|((b, (p, m)), &used)| {
-            if !used {
-                return Ok(None);
-            }
-            let eigenvalues = |r: ReducedModel| -> Result<Vec<faer::c64>> {
-                Ok(r.complex_modes()?.iter().map(|m| m.eigenvalue).collect())
-            };
-            Ok(Some((
-                eigenvalues(project_on(b, p))?,
-                eigenvalues(project_on(b, m))?,
-            )))
-        })
-        .collect::<Result<_>>()?;
     let scale = 1.0 / (2.0 * step);
     let columns: Vec<Result<(Option<f64>, Option<f64>)>> = nominal
         .members
@@ -1444,11 +1684,20 @@ fn eigen_column(
             let dl = (0..d).map(|i| r[(i, i)]).sum::<f64>() / d as f64;
             let f = m.lambda.sqrt() / std::f64::consts::TAU;
             let df = dl / (8.0 * std::f64::consts::PI.powi(2) * f);
-            let dz = match (&complex[m.block], m.complex.first()) {
-                (Some((sp, sm)), Some(&s0)) => {
-                    let zp = damping_ratio(nearest_complex(sp, s0)?);
-                    let zm = damping_ratio(nearest_complex(sm, s0)?);
-                    Some((zp - zm) * scale)
+            let dz = match (&m.damped, damped) {
+                (Some(pair), true) => {
+                    // ds = -trace((Y^T T'(s) X)^-1 Y^T dT(s) X) / d (module docs)
+                    let tp = apply_quadratic(&mp[m.block], pair.s, &pair.x);
+                    let tm = apply_quadratic(&mm[m.block], pair.s, &pair.x);
+                    let dt = (&tp - &tm) * faer::Scale(c64::new(scale, 0.0));
+                    let g = pair.y.transpose() * &dt;
+                    let r = pair.slope.partial_piv_lu().solve(&g);
+                    let mut trace = c64::new(0.0, 0.0);
+                    for i in 0..d {
+                        trace += r[(i, i)];
+                    }
+                    let ds = -trace / c64::new(d as f64, 0.0);
+                    Some(damping_ratio_derivative(pair.s, ds))
                 }
                 _ => None,
             };
