@@ -209,7 +209,12 @@ fn scaled_and_reinflated_matrix_derivatives_match_whole_analyses_on_the_full_mod
 #[test]
 fn damping_parameters_leave_the_frequencies_and_match_the_damping_ratios_of_whole_analyses() {
     let config = Config::paper_default();
-    let params = ["treadband.loss_factor", "sidewall.radial_damping"];
+    let params = [
+        "treadband.loss_factor",
+        "sidewall.radial_damping",
+        "sidewall.tangential_damping",
+        "sidewall.axial_damping",
+    ];
     let undamped = sensitivity_analysis(
         &config,
         &options(Variant::RingOnly, &params, MethodChoice::Auto),
@@ -226,7 +231,9 @@ fn damping_parameters_leave_the_frequencies_and_match_the_damping_ratios_of_whol
     };
     let eigen = sensitivity_analysis(&config, &damped(MethodChoice::Auto)).unwrap();
     assert_eq!(eigen.parameters[0].matrices, MatrixDerivative::Scaled);
-    assert_eq!(eigen.parameters[1].matrices, MatrixDerivative::Reinflated);
+    for p in &eigen.parameters[1..] {
+        assert_eq!(p.matrices, MatrixDerivative::Reinflated);
+    }
     let whole = sensitivity_analysis(&config, &damped(MethodChoice::Whole)).unwrap();
     // the whole analyses' undamped frequencies do not move either
     assert!(whole
@@ -247,8 +254,23 @@ fn damping_parameters_leave_the_frequencies_and_match_the_damping_ratios_of_whol
         }
     }
     eprintln!("damping ratios vs whole: worst relative {worst:.3e} over {compared}");
-    assert!(compared >= 10, "{compared}");
-    assert!(worst < 1e-2, "worst relative difference {worst:.3e}");
+    // measured 3.6e-6 (the derivative of the exact complex eigenvalue against the whole
+    // analyses' exact complex modes); the reduced models' complex modes on the nominal basis
+    // were off by up to 33 % ((1,1) axial on eta: 0.089 against 0.067)
+    assert!(compared >= 30, "{compared}");
+    assert!(worst < 3e-5, "worst relative difference {worst:.3e}");
+    // an independent check: to first order in the damping, zeta is proportional to a common
+    // factor on every damping constant (the ring-only model's are eta and the three
+    // dashpots), so their normalized sensitivities add to 1, up to the second-order terms
+    // (O(zeta^2), larger where non-proportional damping mixes close modes of one harmonic)
+    let mut worst_sum = 0.0f64;
+    for (i, row) in e.iter().enumerate() {
+        let sum: f64 = row.iter().map(|s| s.unwrap()).sum();
+        eprintln!("{}: sum of S_zeta {sum:.6}", eigen.modes[i].label);
+        worst_sum = worst_sum.max((sum - 1.0).abs());
+    }
+    eprintln!("sum of S_zeta: worst |sum - 1| {worst_sum:.3e}");
+    assert!(worst_sum < 3e-2, "{worst_sum}");
 }
 
 #[test]
