@@ -230,10 +230,10 @@ fn damping_parameters_leave_the_frequencies_and_match_the_damping_ratios_of_whol
         ..options(Variant::RingOnly, &params, method)
     };
     let eigen = sensitivity_analysis(&config, &damped(MethodChoice::Auto)).unwrap();
-    assert_eq!(eigen.parameters[0].matrices, MatrixDerivative::Scaled);
-    for p in &eigen.parameters[1..] {
-        assert_eq!(p.matrices, MatrixDerivative::Reinflated);
-    }
+    assert!(eigen
+        .parameters
+        .iter()
+        .all(|p| p.matrices == MatrixDerivative::Scaled));
     let whole = sensitivity_analysis(&config, &damped(MethodChoice::Whole)).unwrap();
     // the whole analyses' undamped frequencies do not move either
     assert!(whole

@@ -34,13 +34,14 @@
 //!     model's own data (the links' constants, the follower pressure, the edge loads), so that
 //!     model is changed in place and re-inflated, and only its tangent's harmonic blocks are
 //!     new; no rebuild;
-//!   - `scaled` (a density, the sidewall mass, a loss factor, the air's bulk modulus and
-//!     density, at rest with the spring sidewall): the parameter is a linear factor of one
-//!     part's matrix, which does not enter the inflated state, so the perturbed blocks are the
-//!     nominal ones with that part's share scaled: `M(p (1 + s)) = M + s M_part`, `H + s
-//!     H_part`, the air's `M_f / (1 + s)` or `K_f / (1 + s)`. Exact, no rebuild;
-//!   - `zero` (a dashpot constant without `damped`): `A` and `B` do not depend on it, `df/dp =
-//!     0` exactly.
+//!   - `scaled` (a density, the sidewall mass, a loss factor, a dashpot constant, the air's
+//!     bulk modulus and density, at rest with the spring sidewall): the parameter is a linear
+//!     factor of one part's matrix, which does not enter the inflated state, so the perturbed
+//!     blocks are the nominal ones with that part's share scaled: `M(p (1 + s)) = M + s
+//!     M_part`, `H + s H_part`, `C + s C_direction`, the air's `M_f / (1 + s)` or `K_f / (1 +
+//!     s)`. Exact, no rebuild;
+//!   - `zero` (a loss factor or dashpot constant without `damped`): `A` and `B` do not depend
+//!     on it, `df/dp = 0` exactly.
 //!
 //!   With `damped` the damping ratio's derivative is the central difference of the complex
 //!   modes of the reduced models projected at `p +- dp` on the nominal basis (the same
@@ -97,8 +98,9 @@ pub enum Enters {
     Mass(Part),
     /// A linear factor of one part's hysteretic stiffness `eta K_material` (Eqs. 23-24).
     Loss(Part),
-    /// A sidewall dashpot constant: only the viscous damping matrix `C` (Section 3.3).
-    Dashpot,
+    /// A sidewall dashpot constant (direction 0 radial, 1 tangential, 2 axial): a linear
+    /// factor of that direction's share of the viscous damping matrix `C` (Section 3.3).
+    Dashpot(usize),
     /// The air's bulk modulus `K`: `M_f = (1/K) int N^T N dV` (the Helmholtz equation
     /// `(1/K) p'' - div((1/rho) grad p) = 0`, `element::acoustic_hex8`).
     AirBulkModulus,
@@ -204,14 +206,24 @@ pub const PARAMETERS: [ParameterDef; 23] = [
         Enters::Prestate,
     ),
     p("sidewall.axial_stiffness", "k_a", "N/m3", Enters::Prestate),
-    p("sidewall.radial_damping", "c_3", "N s/m3", Enters::Dashpot),
+    p(
+        "sidewall.radial_damping",
+        "c_3",
+        "N s/m3",
+        Enters::Dashpot(0),
+    ),
     p(
         "sidewall.tangential_damping",
         "c_theta",
         "N s/m3",
-        Enters::Dashpot,
+        Enters::Dashpot(1),
     ),
-    p("sidewall.axial_damping", "c_a", "N s/m3", Enters::Dashpot),
+    p(
+        "sidewall.axial_damping",
+        "c_a",
+        "N s/m3",
+        Enters::Dashpot(2),
+    ),
     p(
         "sidewall.mass",
         "m_sw",
@@ -586,10 +598,11 @@ fn matrix_derivative(def: &ParameterDef, base: &Config, damped: bool) -> MatrixD
             MatrixDerivative::Reinflated
         }
         // without damping the loss factors and dashpots enter neither A nor B
-        Enters::Dashpot | Enters::Loss(_) | Enters::AirLoss if !damped => MatrixDerivative::Zero,
-        Enters::Mass(_) | Enters::Loss(_) if linear_parts => MatrixDerivative::Scaled,
-        Enters::Mass(_) | Enters::Loss(_) => MatrixDerivative::Reinflated,
-        Enters::Dashpot => MatrixDerivative::Reinflated,
+        Enters::Dashpot(_) | Enters::Loss(_) | Enters::AirLoss if !damped => MatrixDerivative::Zero,
+        Enters::Mass(_) | Enters::Loss(_) | Enters::Dashpot(_) if linear_parts => {
+            MatrixDerivative::Scaled
+        }
+        Enters::Mass(_) | Enters::Loss(_) | Enters::Dashpot(_) => MatrixDerivative::Reinflated,
         Enters::AirBulkModulus | Enters::AirDensity | Enters::AirLoss => MatrixDerivative::Scaled,
     }
 }
@@ -688,6 +701,8 @@ fn reinflated_in_place(
 enum PartMatrix {
     Mass(Part),
     Loss(Part),
+    /// One direction's share of the sidewall dashpots' damping matrix.
+    Dashpot(usize),
 }
 
 /// The nominal parts' matrices in each nominal block (harmonic real forms on the cyclic path),
@@ -713,7 +728,10 @@ impl PartBlocks {
             return &self.built[i].1;
         }
         let mut model = self.model(system).clone();
-        let (PartMatrix::Mass(part) | PartMatrix::Loss(part)) = which;
+        let part = match which {
+            PartMatrix::Mass(part) | PartMatrix::Loss(part) => part,
+            PartMatrix::Dashpot(_) => Part::SidewallLumped,
+        };
         match part {
             Part::Ring => model.parts.retain(|p| p.name == "ring"),
             Part::Wheel => model.parts.retain(|p| p.name == "wheel"),
@@ -725,6 +743,21 @@ impl PartBlocks {
         let a = match which {
             PartMatrix::Mass(_) => model.mass(),
             PartMatrix::Loss(_) => model.hysteretic_stiffness(),
+            PartMatrix::Dashpot(direction) => {
+                // only this direction's dashpots (the damping matrix is linear in them)
+                for link in &mut model.links {
+                    let c = &mut link.damping;
+                    for (k, v) in [&mut c.radial, &mut c.tangential, &mut c.axial]
+                        .into_iter()
+                        .enumerate()
+                    {
+                        if k != direction {
+                            *v = 0.0;
+                        }
+                    }
+                }
+                model.damping()
+            }
         };
         let blocks = match &system.cyclic {
             None => vec![a],
@@ -809,6 +842,18 @@ fn scaled_blocks(
                 })
                 .collect()
         }
+        Enters::Dashpot(direction) => {
+            let cm = parts.get(system, PartMatrix::Dashpot(direction));
+            blocks
+                .iter()
+                .zip(cm)
+                .map(|(b, c_part)| {
+                    let mut m = b.matrices.clone();
+                    m.damping = add_scaled(&b.matrices.damping, c_part, relative)?;
+                    Ok(m)
+                })
+                .collect()
+        }
         Enters::AirBulkModulus => scale_air(&|c| {
             for v in c.mass.val_mut() {
                 *v *= inverse;
@@ -820,7 +865,7 @@ fn scaled_blocks(
             }
         }),
         Enters::AirLoss => scale_air(&|c| c.loss_factor *= 1.0 + relative),
-        Enters::Geometry | Enters::Prestate | Enters::Dashpot => Err(Error::Solve(
+        Enters::Geometry | Enters::Prestate => Err(Error::Solve(
             "internal: the matrices of this parameter are rebuilt, not scaled".into(),
         )),
     }
