@@ -547,3 +547,83 @@ fn the_pinned_nominal_design_has_every_default_parameter_and_the_same_sidewall_m
     assert_eq!(m, config.sidewall_mass_total().0);
     assert!(m > 0.0, "{m}");
 }
+
+#[test]
+fn the_cli_sweep_passes_exact_through() {
+    // `sweep --exact off|auto` on the CLI: the frequency columns differ, and each is the
+    // `modes --exact` run of the same `--set` (to the digits its CSV prints)
+    let dir = std::env::temp_dir().join(format!("tyrering-studies-exact-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let column = |path: &std::path::Path, name: &str| -> Vec<String> {
+        // the cells of a CSV line; labels such as "(1,1)" are quoted
+        let cells = |line: &str| -> Vec<String> {
+            let (mut out, mut cell, mut quoted) = (Vec::new(), String::new(), false);
+            for ch in line.chars() {
+                match ch {
+                    '"' => quoted = !quoted,
+                    ',' if !quoted => out.push(std::mem::take(&mut cell)),
+                    c => cell.push(c),
+                }
+            }
+            out.push(cell);
+            out
+        };
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut lines = text.lines();
+        let header = cells(lines.next().unwrap());
+        let j = header.iter().position(|h| h == name).unwrap();
+        lines.map(|l| cells(l)[j].clone()).collect()
+    };
+    let mut frequencies = Vec::new();
+    for exact in ["off", "auto"] {
+        let out = dir.join(format!("sweep-{exact}.csv"));
+        let o = tyrering(&[
+            "sweep",
+            "--variant",
+            "ring-only",
+            "--vary",
+            "sidewall.axial_stiffness=2e6:2e6:1",
+            "--exact",
+            exact,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let modes = dir.join(format!("modes-{exact}.csv"));
+        let o = tyrering(&[
+            "modes",
+            "--variant",
+            "ring-only",
+            "--count",
+            "40",
+            "--set",
+            "sidewall.axial_stiffness=2e6",
+            "--exact",
+            exact,
+            "--csv",
+            modes.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let swept = column(&out, "frequency_hz");
+        let single = column(&modes, "frequency_hz");
+        // every tracked frequency is one of the `modes` run's, to its CSV's three decimals
+        for f in &swept {
+            let f: f64 = f.parse().unwrap();
+            assert!(
+                single.contains(&format!("{f:.3}")),
+                "--exact {exact}: {f} Hz is not among the modes run's {single:?}"
+            );
+        }
+        frequencies.push(swept);
+    }
+    assert_ne!(frequencies[0], frequencies[1]);
+    let o = tyrering(&[
+        "sweep",
+        "--vary",
+        "tyre.inflation_pressure=2e5:2.2e5:2",
+        "--exact",
+        "maybe",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    std::fs::remove_dir_all(&dir).ok();
+}
