@@ -163,6 +163,28 @@ def test_bad_sweep_and_sensitivity_arguments_raise_naming_the_field():
     assert e.value.field == "sidewall.axial_stifness"
 
 
+def test_sweep_exact_argument_is_the_clis_exact(cli_path, tmp_path):
+    got = {}
+    for exact in ("off", "auto"):
+        header, rows = run_cli_csv(
+            cli_path, tmp_path, f"sweep-{exact}",
+            "sweep", "--variant", "ring-only", "--vary", VARY, "--count", "20",
+            "--f-max", "150", "--exact", exact,
+        )
+        r = tyrering.sweep(
+            coarse_config(), vary=[VARY], variant="ring-only", count=20, f_max=150,
+            exact=exact,
+        )
+        j = header.index("frequency_hz")
+        cli_f = [float(row[j]) if row[j] else math.nan for row in rows]
+        np.testing.assert_array_equal(r.frequency_hz, cli_f)
+        got[exact] = cli_f
+    # the refinement moves the reduced model's values: `exact` is not ignored
+    assert got["off"] != got["auto"]
+    with pytest.raises(tyrering.InputError):
+        tyrering.sweep(coarse_config(), vary=[VARY], variant="ring-only", exact="maybe")
+
+
 def test_exact_argument_is_the_clis_exact(cli):
     args = ("modes", "--variant", "ring-only", "--solver", "cyclic", "--count", "10")
     cfg = coarse_config()
