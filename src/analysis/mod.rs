@@ -12,6 +12,8 @@ pub mod modes;
 pub mod rotation;
 pub mod rotation_frf;
 pub mod sensitivity;
+pub mod sensitivity_exact;
+pub mod sensitivity_matrices;
 pub mod study;
 pub mod study_frf;
 pub mod study_output;
