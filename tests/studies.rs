@@ -6,7 +6,8 @@ use std::process::Command;
 
 use tyrering::analysis::modes::modes_report;
 use tyrering::analysis::sensitivity::{
-    sensitivity_analysis, Method, MethodChoice, SensitivityOptions, SensitivityReport,
+    sensitivity_analysis, MatrixDerivative, Method, MethodChoice, SensitivityOptions,
+    SensitivityReport,
 };
 use tyrering::analysis::study::{format_value, run_study, Factor, RunStatus, StudySpec};
 use tyrering::config::{Config, SolverChoice};
@@ -129,6 +130,189 @@ fn eigenvalue_derivatives_match_whole_analyses_on_the_full_model() {
         .unwrap();
     let s = eigen.frequency[ac][1].unwrap();
     assert!(s > 0.3 && s < 0.5, "S(acoustic 1, K) = {s}");
+}
+
+/// The largest absolute difference of the frequency sensitivities.
+fn worst_absolute(eigen: &SensitivityReport, whole: &SensitivityReport) -> f64 {
+    let mut worst = 0.0f64;
+    for (e, w) in eigen
+        .frequency
+        .iter()
+        .flatten()
+        .zip(whole.frequency.iter().flatten())
+    {
+        worst = worst.max((e.unwrap() - w.unwrap()).abs());
+    }
+    worst
+}
+
+#[test]
+fn scaled_and_reinflated_matrix_derivatives_match_whole_analyses_on_the_full_model() {
+    // the densities and the air's density by the exact scaling of one part's nominal block
+    // matrix, the pressure and N_yy by the nominal sector model re-inflated with the changed
+    // loads (their effect is the prestate's alone): no rebuild; each against two complete
+    // analyses
+    let config = Config::paper_default();
+    let params = [
+        "treadband.density",
+        "sidewall.mass",
+        "wheel.density",
+        "cavity.density",
+        "tyre.inflation_pressure",
+        "prestress.axial_edge_tension",
+    ];
+    let eigen = sensitivity_analysis(
+        &config,
+        &options(Variant::Full, &params, MethodChoice::Auto),
+    )
+    .unwrap();
+    let kinds: Vec<MatrixDerivative> = eigen.parameters.iter().map(|p| p.matrices).collect();
+    assert_eq!(
+        kinds,
+        [
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Scaled,
+            MatrixDerivative::Scaled,
+            MatrixDerivative::ReinflatedInPlace,
+            MatrixDerivative::ReinflatedInPlace,
+        ]
+    );
+    assert!(eigen.parameters.iter().all(|p| p.method == Method::Eigen));
+    let whole = sensitivity_analysis(
+        &config,
+        &options(Variant::Full, &params, MethodChoice::Whole),
+    )
+    .unwrap();
+    let (worst, compared) = worst_relative(&eigen, &whole, 0.05);
+    eprintln!("scaled/reinflated vs whole: worst relative {worst:.3e} over {compared}, worst absolute {:.3e}", worst_absolute(&eigen, &whole));
+    assert!(compared >= 30, "{compared}");
+    // measured: 1.0e-6 relative, 4.7e-7 absolute (the whole analyses' exact modes differ by
+    // the step's O(dp^2)); the issue asks 1 %
+    assert!(worst < 1e-5, "worst relative difference {worst:.3e}");
+    assert!(worst_absolute(&eigen, &whole) < 5e-6);
+    // independent bounds (Rayleigh's quotient of the conservative part): a parameter that only
+    // scales a mass matrix (or the air's density, which scales K_f by 1/rho and so only
+    // softens) can never raise a frequency, and lowers it at most as 1/sqrt(p): -1/2 <= S <= 0;
+    // the (2,0) mode is the treadband's, S(rho) near -1/2
+    for row in &eigen.frequency {
+        for s in &row[..4] {
+            let s = s.unwrap();
+            assert!((-0.5 - 1e-3..=1e-3).contains(&s), "mass-only S = {s}");
+        }
+    }
+    let r20 = eigen.modes.iter().position(|m| m.label == "(2,0)").unwrap();
+    let s = eigen.frequency[r20][0].unwrap();
+    assert!(s < -0.40 && s > -0.5, "S((2,0), rho) = {s}");
+}
+
+#[test]
+fn damping_parameters_leave_the_frequencies_and_match_the_damping_ratios_of_whole_analyses() {
+    let config = Config::paper_default();
+    let params = [
+        "treadband.loss_factor",
+        "sidewall.radial_damping",
+        "sidewall.tangential_damping",
+        "sidewall.axial_damping",
+    ];
+    let undamped = sensitivity_analysis(
+        &config,
+        &options(Variant::RingOnly, &params, MethodChoice::Auto),
+    )
+    .unwrap();
+    assert!(undamped
+        .parameters
+        .iter()
+        .all(|p| p.matrices == MatrixDerivative::Zero));
+    assert!(undamped.frequency.iter().flatten().all(|s| *s == Some(0.0)));
+    let damped = |method| SensitivityOptions {
+        damped: true,
+        ..options(Variant::RingOnly, &params, method)
+    };
+    let eigen = sensitivity_analysis(&config, &damped(MethodChoice::Auto)).unwrap();
+    assert!(eigen
+        .parameters
+        .iter()
+        .all(|p| p.matrices == MatrixDerivative::Scaled));
+    let whole = sensitivity_analysis(&config, &damped(MethodChoice::Whole)).unwrap();
+    // the whole analyses' undamped frequencies do not move either
+    assert!(whole
+        .frequency
+        .iter()
+        .flatten()
+        .all(|s| s.unwrap().abs() < 1e-9));
+    let (e, w) = (eigen.damping.unwrap(), whole.damping.unwrap());
+    let mut worst = 0.0f64;
+    let mut compared = 0;
+    for (re, rw) in e.iter().zip(&w) {
+        for (a, b) in re.iter().zip(rw) {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            if b.abs() > 0.05 {
+                worst = worst.max((a / b - 1.0).abs());
+                compared += 1;
+            }
+        }
+    }
+    eprintln!("damping ratios vs whole: worst relative {worst:.3e} over {compared}");
+    // measured 3.6e-6 (the derivative of the exact complex eigenvalue against the whole
+    // analyses' exact complex modes); the reduced models' complex modes on the nominal basis
+    // were off by up to 33 % ((1,1) axial on eta: 0.089 against 0.067)
+    assert!(compared >= 30, "{compared}");
+    assert!(worst < 3e-5, "worst relative difference {worst:.3e}");
+    // an independent check: to first order in the damping, zeta is proportional to a common
+    // factor on every damping constant (the ring-only model's are eta and the three
+    // dashpots), so their normalized sensitivities add to 1, up to the second-order terms
+    // (O(zeta^2), larger where non-proportional damping mixes close modes of one harmonic)
+    let mut worst_sum = 0.0f64;
+    for (i, row) in e.iter().enumerate() {
+        let sum: f64 = row.iter().map(|s| s.unwrap()).sum();
+        eprintln!("{}: sum of S_zeta {sum:.6}", eigen.modes[i].label);
+        worst_sum = worst_sum.max((sum - 1.0).abs());
+    }
+    eprintln!("sum of S_zeta: worst |sum - 1| {worst_sum:.3e}");
+    assert!(worst_sum < 3e-2, "{worst_sum}");
+}
+
+#[test]
+fn sweep_exact_off_gives_the_reduced_models_values_and_auto_the_refined_ones() {
+    for exact in [Some(false), None, Some(true)] {
+        let spec = StudySpec {
+            exact,
+            ..axial_stiffness_sweep(2, false)
+        };
+        let r = run_study(&Config::paper_default(), &spec).unwrap();
+        for run in &r.runs {
+            let set = format!("sidewall.axial_stiffness={}", format_value(run.values[0]));
+            let mut config = Config::load(None, &[set]).unwrap();
+            config.exact_modes = exact;
+            let one = modes_report(&config, Variant::RingOnly, spec.count, false).unwrap();
+            config.exact_modes = if exact == Some(false) {
+                None
+            } else {
+                Some(false)
+            };
+            let other = modes_report(&config, Variant::RingOnly, spec.count, false).unwrap();
+            let mut differs = 0;
+            for m in &run.modes {
+                let j = m.run_entry.expect("every mode tracked");
+                let f = m.frequency_hz.unwrap();
+                assert_eq!(
+                    f.to_bits(),
+                    one.modes[j].frequency_hz.to_bits(),
+                    "{exact:?}"
+                );
+                if f != other.modes[j].frequency_hz {
+                    differs += 1;
+                }
+            }
+            // refinement moves most modes (by up to ~1e-4 relative on ring-only)
+            assert!(
+                differs * 2 > run.modes.len(),
+                "{exact:?}: {differs} of {}",
+                run.modes.len()
+            );
+        }
+    }
 }
 
 fn axial_stiffness_sweep(count: usize, damped: bool) -> StudySpec {
@@ -362,4 +546,84 @@ fn the_pinned_nominal_design_has_every_default_parameter_and_the_same_sidewall_m
     let m = tyrering::analysis::sensitivity::nominal_value(&pinned, "sidewall.mass").unwrap();
     assert_eq!(m, config.sidewall_mass_total().0);
     assert!(m > 0.0, "{m}");
+}
+
+#[test]
+fn the_cli_sweep_passes_exact_through() {
+    // `sweep --exact off|auto` on the CLI: the frequency columns differ, and each is the
+    // `modes --exact` run of the same `--set` (to the digits its CSV prints)
+    let dir = std::env::temp_dir().join(format!("tyrering-studies-exact-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let column = |path: &std::path::Path, name: &str| -> Vec<String> {
+        // the cells of a CSV line; labels such as "(1,1)" are quoted
+        let cells = |line: &str| -> Vec<String> {
+            let (mut out, mut cell, mut quoted) = (Vec::new(), String::new(), false);
+            for ch in line.chars() {
+                match ch {
+                    '"' => quoted = !quoted,
+                    ',' if !quoted => out.push(std::mem::take(&mut cell)),
+                    c => cell.push(c),
+                }
+            }
+            out.push(cell);
+            out
+        };
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut lines = text.lines();
+        let header = cells(lines.next().unwrap());
+        let j = header.iter().position(|h| h == name).unwrap();
+        lines.map(|l| cells(l)[j].clone()).collect()
+    };
+    let mut frequencies = Vec::new();
+    for exact in ["off", "auto"] {
+        let out = dir.join(format!("sweep-{exact}.csv"));
+        let o = tyrering(&[
+            "sweep",
+            "--variant",
+            "ring-only",
+            "--vary",
+            "sidewall.axial_stiffness=2e6:2e6:1",
+            "--exact",
+            exact,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let modes = dir.join(format!("modes-{exact}.csv"));
+        let o = tyrering(&[
+            "modes",
+            "--variant",
+            "ring-only",
+            "--count",
+            "40",
+            "--set",
+            "sidewall.axial_stiffness=2e6",
+            "--exact",
+            exact,
+            "--csv",
+            modes.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let swept = column(&out, "frequency_hz");
+        let single = column(&modes, "frequency_hz");
+        // every tracked frequency is one of the `modes` run's, to its CSV's three decimals
+        for f in &swept {
+            let f: f64 = f.parse().unwrap();
+            assert!(
+                single.contains(&format!("{f:.3}")),
+                "--exact {exact}: {f} Hz is not among the modes run's {single:?}"
+            );
+        }
+        frequencies.push(swept);
+    }
+    assert_ne!(frequencies[0], frequencies[1]);
+    let o = tyrering(&[
+        "sweep",
+        "--vary",
+        "tyre.inflation_pressure=2e5:2.2e5:2",
+        "--exact",
+        "maybe",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    std::fs::remove_dir_all(&dir).ok();
 }

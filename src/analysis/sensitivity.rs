@@ -18,19 +18,40 @@
 //!   iteration with a sparse LU of `A - sigma B` at its Ritz value (and of its transpose for
 //!   `Y`) until the relative residual is below 1e-10. A derivative in the fixed reduced basis
 //!   would carry the basis' eigenvector error to first order (the eigenvalues only to second
-//!   order): a few percent here. The matrix derivatives are central differences of the
-//!   assembled block matrices, `dA = (A(p + dp) - A(p - dp)) / (2 dp)`: the model is rebuilt
-//!   and re-inflated at `p +- dp` (so a parameter that changes the inflated state, such as
-//!   the treadband modulus, carries that change in `dA`) and the matrices of the nominal
-//!   harmonics assembled; no eigenproblem is solved at `p +- dp`.
-//!   `df/dp = dlambda/dp / (8 pi^2 f)` since `lambda = (2 pi f)^2`.
+//!   order): a few percent here. `df/dp = dlambda/dp / (8 pi^2 f)` since `lambda = (2 pi f)^2`.
+//!   The matrix derivatives `dA = (A(p + dp) - A(p - dp)) / (2 dp)` are central differences
+//!   of the block matrices at `p +- dp`; no eigenproblem is solved there. How those matrices
+//!   are had depends on how the parameter enters them ([`Enters`]; [`MatrixDerivative`],
+//!   named per parameter in the output):
+//!   - `rebuilt` (a thickness or the width: the geometry changes): the whole model rebuilt,
+//!     re-inflated, and the nominal harmonics assembled;
+//!   - `reinflated` (a stiffness, the pressure, `N_yy`: the inflated state changes, and its
+//!     tangent with it, so `dA` carries the prestate's change): the structure rebuilt and
+//!     re-inflated at `p +- dp` on the nominal geometry, the nominal cavity blocks and cyclic
+//!     symmetry kept;
+//!   - `reinflated-in-place` (the sidewall springs' stiffnesses, the pressure, `N_yy`, on the
+//!     cyclic path with the nonlinear prestate): each is a linear factor of the nominal sector
+//!     model's own data (the links' constants, the follower pressure, the edge loads), so that
+//!     model is changed in place and re-inflated, and only its tangent's harmonic blocks are
+//!     new; no rebuild;
+//!   - `scaled` (a density, the sidewall mass, a loss factor, a dashpot constant, the air's
+//!     bulk modulus and density, at rest with the spring sidewall): the parameter is a linear
+//!     factor of one part's matrix, which does not enter the inflated state, so the perturbed
+//!     blocks are the nominal ones with that part's share scaled: `M(p (1 + s)) = M + s
+//!     M_part`, `H + s H_part`, `C + s C_direction`, the air's `M_f / (1 + s)` or `K_f / (1 +
+//!     s)`. Exact, no rebuild;
+//!   - `zero` (a loss factor or dashpot constant without `damped`): `A` and `B` do not depend
+//!     on it, `df/dp = 0` exactly.
+//!
 //!   With `damped` the damping ratio's derivative is the central difference of the complex
-//!   modes of the projected reduced models at `p +- dp` (same fixed basis).
-//! - **whole analyses** (`whole`): central differences of two complete analyses at `p +- dp`,
-//!   the modes of each tracked onto the nominal ones ([`super::tracking`]). Used for the
-//!   parameters that act only through the inflated prestate (the inflation pressure and the
-//!   axial edge tension `N_yy`: they change no element matrix at a given state), and
-//!   available for all as the reference the tests check the derivatives against.
+//!   modes of the reduced models projected at `p +- dp` on the nominal basis (the same
+//!   perturbed block matrices).
+//! - **whole analyses** (`whole`, `--method whole`): central differences of two complete
+//!   analyses at `p +- dp`, the modes of each tracked onto the nominal ones
+//!   ([`super::tracking`]): the reference the tests check the derivatives against.
+//!
+//! The perturbed matrices are [`super::sensitivity_matrices`]'s, the exact eigenvectors and the
+//! block products [`super::sensitivity_exact`]'s.
 //!
 //! The nominal design pins the sidewall constants to their values (derived from the measured
 //! modes, Section 3.3, when the config leaves them out): otherwise a change of the ring's mass
@@ -40,26 +61,73 @@
 
 use std::time::Instant;
 
-use faer::linalg::solvers::{Solve, SolveCore};
-use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
-use faer::sparse::{SparseColMat, Triplet};
-use faer::{Conj, Mat};
+use faer::linalg::solvers::Solve;
+use faer::{c64, Mat};
 use serde::{Deserialize, Serialize};
 
 use super::modal::spmm;
+use super::sensitivity_exact::{
+    apply_pencil, apply_quadratic, damping_ratio_derivative, left_product, refine, refine_damped,
+    DampedPair,
+};
+pub use super::sensitivity_matrices::block_matrices;
+use super::sensitivity_matrices::{
+    block_matrices_on_nominal_geometry, in_place_change, matrix_derivative, reinflated_in_place,
+    scaled_blocks, PartBlocks,
+};
 use super::study::family_name;
 use super::system::{SystemBlock, SystemOptions, TyreSystem};
 use super::tracking::{self, ModeSet};
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
-use crate::model::cavity::CavityModel;
-use crate::model::matrices::{AcousticMatrices, SystemMatrices};
-use crate::model::sector::CyclicOperators;
-use crate::model::structural::StructuralModel;
-use crate::model::{prestress, Variant};
+use crate::model::matrices::SystemMatrices;
+use crate::model::Variant;
 use crate::post::identify::ModeFamily;
 use crate::post::table::Table;
 use crate::solve::reduced::{sparse_gram, ReducedModel};
+
+/// How a parameter enters the block matrices of the undamped and damped eigenproblems, and
+/// so what has to be redone to have them at `p +- dp` ([`MatrixDerivative`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Enters {
+    /// It changes the meshes' geometry (a thickness or width: the ring's radii, the cavity's
+    /// section and its coupling): the whole model rebuilt and re-inflated.
+    Geometry,
+    /// An element or spring stiffness, or a load of the inflated state (pressure, `N_yy`),
+    /// on the nominal geometry: the structure rebuilt and re-inflated, the nominal cavity
+    /// matrices and cyclic symmetry kept (they depend on the geometry and the air only).
+    Prestate,
+    /// A linear factor of one part's mass matrix (the density of an isotropic shell,
+    /// `M_e = rho int N^T diag(h, h, h, h^3/12, ..) N dA`; the sidewall's lumped masses, all
+    /// proportional to `sidewall.mass` when `sidewall.bead_mass` is not given, Section 3.3).
+    /// At rest the inflated state does not depend on any mass.
+    Mass(Part),
+    /// A linear factor of one part's hysteretic stiffness `eta K_material` (Eqs. 23-24).
+    Loss(Part),
+    /// A sidewall dashpot constant (direction 0 radial, 1 tangential, 2 axial): a linear
+    /// factor of that direction's share of the viscous damping matrix `C` (Section 3.3).
+    Dashpot(usize),
+    /// The air's bulk modulus `K`: `M_f = (1/K) int N^T N dV` (the Helmholtz equation
+    /// `(1/K) p'' - div((1/rho) grad p) = 0`, `element::acoustic_hex8`).
+    AirBulkModulus,
+    /// The air's density `rho`: `K_f = (1/rho) int grad N^T grad N dV`.
+    AirDensity,
+    /// The air's loss factor: the hysteretic `eta_f K_f`.
+    AirLoss,
+}
+
+/// A part whose mass or hysteretic stiffness a parameter scales.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Part {
+    /// The treadband ring's shell elements.
+    Ring,
+    /// The wheel's shell elements.
+    Wheel,
+    /// The sidewall's lumped masses on the ring edges and the bead seats.
+    SidewallLumped,
+}
 
 /// A physical parameter of the study.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -70,83 +138,159 @@ pub struct ParameterDef {
     pub symbol: &'static str,
     /// Unit.
     pub unit: &'static str,
-    /// The parameter acts only through the inflated prestate (whole analyses).
-    pub prestate_only: bool,
+    /// How it enters the matrices.
+    pub enters: Enters,
     /// Needs the wheel.
     pub wheel: bool,
     /// Needs the cavity.
     pub cavity: bool,
 }
 
-const fn p(key: &'static str, symbol: &'static str, unit: &'static str) -> ParameterDef {
+const fn p(
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    enters: Enters,
+) -> ParameterDef {
     ParameterDef {
         key,
         symbol,
         unit,
-        prestate_only: false,
+        enters,
         wheel: false,
         cavity: false,
     }
 }
 
+const fn wheel(
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    enters: Enters,
+) -> ParameterDef {
+    ParameterDef {
+        wheel: true,
+        ..p(key, symbol, unit, enters)
+    }
+}
+
+const fn air(
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    enters: Enters,
+) -> ParameterDef {
+    ParameterDef {
+        cavity: true,
+        ..p(key, symbol, unit, enters)
+    }
+}
+
 /// Every physical parameter (the default of `--params`).
 pub const PARAMETERS: [ParameterDef; 23] = [
-    p("treadband.storage_modulus", "E'", "Pa"),
-    p("treadband.loss_factor", "eta", "-"),
-    p("treadband.poisson_ratio", "nu", "-"),
-    p("treadband.density", "rho", "kg/m3"),
-    p("treadband.thickness", "h", "m"),
-    p("treadband.width", "b", "m"),
-    ParameterDef {
-        prestate_only: true,
-        ..p("tyre.inflation_pressure", "p", "Pa")
-    },
-    p("sidewall.radial_stiffness", "k_3", "N/m3"),
-    p("sidewall.tangential_stiffness", "k_theta", "N/m3"),
-    p("sidewall.axial_stiffness", "k_a", "N/m3"),
-    p("sidewall.radial_damping", "c_3", "N s/m3"),
-    p("sidewall.tangential_damping", "c_theta", "N s/m3"),
-    p("sidewall.axial_damping", "c_a", "N s/m3"),
-    p("sidewall.mass", "m_sw", "kg"),
-    ParameterDef {
-        prestate_only: true,
-        ..p("prestress.axial_edge_tension", "N_yy", "N/m")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.rim.thickness", "t_rim", "m")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.disk.thickness", "t_disk", "m")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.youngs_modulus", "E_steel", "Pa")
-    },
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.density", "rho_steel", "kg/m3")
-    },
-    ParameterDef {
-        cavity: true,
-        ..p("cavity.bulk_modulus", "K_air", "Pa")
-    },
-    ParameterDef {
-        cavity: true,
-        ..p("cavity.density", "rho_air", "kg/m3")
-    },
+    p("treadband.storage_modulus", "E'", "Pa", Enters::Prestate),
+    p(
+        "treadband.loss_factor",
+        "eta",
+        "-",
+        Enters::Loss(Part::Ring),
+    ),
+    p("treadband.poisson_ratio", "nu", "-", Enters::Prestate),
+    p(
+        "treadband.density",
+        "rho",
+        "kg/m3",
+        Enters::Mass(Part::Ring),
+    ),
+    p("treadband.thickness", "h", "m", Enters::Geometry),
+    p("treadband.width", "b", "m", Enters::Geometry),
+    p("tyre.inflation_pressure", "p", "Pa", Enters::Prestate),
+    p("sidewall.radial_stiffness", "k_3", "N/m3", Enters::Prestate),
+    p(
+        "sidewall.tangential_stiffness",
+        "k_theta",
+        "N/m3",
+        Enters::Prestate,
+    ),
+    p("sidewall.axial_stiffness", "k_a", "N/m3", Enters::Prestate),
+    p(
+        "sidewall.radial_damping",
+        "c_3",
+        "N s/m3",
+        Enters::Dashpot(0),
+    ),
+    p(
+        "sidewall.tangential_damping",
+        "c_theta",
+        "N s/m3",
+        Enters::Dashpot(1),
+    ),
+    p(
+        "sidewall.axial_damping",
+        "c_a",
+        "N s/m3",
+        Enters::Dashpot(2),
+    ),
+    p(
+        "sidewall.mass",
+        "m_sw",
+        "kg",
+        Enters::Mass(Part::SidewallLumped),
+    ),
+    p(
+        "prestress.axial_edge_tension",
+        "N_yy",
+        "N/m",
+        Enters::Prestate,
+    ),
+    wheel("wheel.rim.thickness", "t_rim", "m", Enters::Geometry),
+    wheel("wheel.disk.thickness", "t_disk", "m", Enters::Geometry),
+    wheel("wheel.youngs_modulus", "E_steel", "Pa", Enters::Prestate),
+    wheel(
+        "wheel.density",
+        "rho_steel",
+        "kg/m3",
+        Enters::Mass(Part::Wheel),
+    ),
+    air("cavity.bulk_modulus", "K_air", "Pa", Enters::AirBulkModulus),
+    air("cavity.density", "rho_air", "kg/m3", Enters::AirDensity),
     // damping of the rim steel and of the air: zero in the paper's model, so a relative
     // perturbation of them is none; listed for configs that give them
-    ParameterDef {
-        wheel: true,
-        ..p("wheel.loss_factor", "eta_steel", "-")
-    },
-    ParameterDef {
-        cavity: true,
-        ..p("cavity.loss_factor", "eta_air", "-")
-    },
+    wheel(
+        "wheel.loss_factor",
+        "eta_steel",
+        "-",
+        Enters::Loss(Part::Wheel),
+    ),
+    air("cavity.loss_factor", "eta_air", "-", Enters::AirLoss),
 ];
+
+/// How the matrix derivatives `dA`, `dB` (and the damping matrices' with `damped`) of an
+/// eigenvalue-derivative column were obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MatrixDerivative {
+    /// Central differences of the block matrices of the model rebuilt and re-inflated at
+    /// `p +- dp` ([`Enters::Geometry`]).
+    Rebuilt,
+    /// Central differences of the block matrices of the structure rebuilt and re-inflated at
+    /// `p +- dp` on the nominal geometry, the nominal cavity blocks kept ([`Enters::Prestate`];
+    /// a mass, loss or dashpot parameter of a spinning tyre or of the membrane sidewall).
+    Reinflated,
+    /// The nominal sector model with the parameter changed in its own data (the sidewall
+    /// springs' constants, the follower pressure, the edge loads of `N_yy`; each a linear
+    /// factor of it), re-inflated at `p +- dp`; only the tangent changes. No rebuild (the
+    /// cyclic path with the nonlinear prestate and the spring sidewall; else
+    /// [`MatrixDerivative::Reinflated`]).
+    ReinflatedInPlace,
+    /// The nominal block matrices with the one part's contribution the parameter is a linear
+    /// factor of scaled by `1 +- dp/p` (or the air's by `1/(1 +- dp/p)`): exact, no rebuild.
+    Scaled,
+    /// The undamped `A`, `B` do not depend on it (a dashpot without `damped`): `df/dp = 0`.
+    Zero,
+    /// Not an eigenvalue derivative (whole analyses).
+    None,
+}
 
 /// How a derivative was computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -238,6 +382,9 @@ pub struct SensitivityParameter {
     pub step: f64,
     /// Method used.
     pub method: Method,
+    /// How the matrix derivatives of an eigenvalue derivative were obtained (`none` for
+    /// whole analyses).
+    pub matrices: MatrixDerivative,
     /// Seconds spent on it.
     pub time_s: f64,
     /// Of them, the seconds spent rebuilding the two perturbed designs: their block matrices
@@ -319,68 +466,6 @@ fn config_at(base: &Config, key: &str, value: f64) -> Result<Config> {
     Ok(c)
 }
 
-/// The block matrices of `config` on the nominal system's layout (the same harmonics, or the
-/// 3-D block): the model rebuilt and re-inflated, no eigen solve.
-pub fn block_matrices(config: &Config, nominal: &TyreSystem) -> Result<Vec<SystemMatrices>> {
-    let variant = nominal.variant;
-    let structure = StructuralModel::build(config, variant)?;
-    let cavity = if variant.has_cavity() {
-        Some(CavityModel::build(config, &structure)?)
-    } else {
-        None
-    };
-    let acoustic = |c: &CavityModel| AcousticMatrices {
-        stiffness: c.stiffness.clone(),
-        mass: c.mass.clone(),
-        coupling: c.coupling.clone(),
-        loss_factor: c.loss_factor,
-    };
-    let ps = &config.prestress;
-    match &nominal.cyclic {
-        None => {
-            let prestate = prestress::inflate(&structure, ps.enabled, ps.nonlinear, ps.load_steps)?;
-            let mass = structure.mass();
-            Ok(vec![SystemMatrices::of_model(
-                &structure,
-                &prestate,
-                &mass,
-                cavity.as_ref(),
-            )])
-        }
-        Some(nominal_sym) => {
-            let pressure_nodes: &[crate::geometry::Vec3] =
-                cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
-            let sym =
-                crate::solve::cyclic::detect(&structure, pressure_nodes, &[nominal_sym.sectors()])
-                    .map_err(|why| Error::Solve(format!("perturbed model not periodic: {why}")))?;
-            let sector = structure.sector_model(&sym);
-            let cp = crate::solve::cyclic::inflate(
-                &structure,
-                &sector,
-                &sym,
-                ps.enabled,
-                ps.nonlinear,
-                ps.load_steps,
-            )?;
-            let matrices = SystemMatrices {
-                tangent: cp.tangent,
-                mass: sector.mass(),
-                damping: sector.damping(),
-                hysteretic: sector.hysteretic_stiffness(),
-                cavity: cavity.as_ref().map(acoustic),
-                gyroscopic: sector.gyroscopic(),
-            };
-            let ops = CyclicOperators::new(&sym, &matrices, cp.rows);
-            use rayon::prelude::*;
-            Ok(nominal
-                .blocks
-                .par_iter()
-                .map(|b| ops.harmonic(b.harmonic.expect("cyclic blocks have a harmonic")))
-                .collect())
-        }
-    }
-}
-
 /// Projects block matrices on a nominal block's structural basis `V` and acoustic modes
 /// `Phi_f` (the projection of `analysis::system`, with the acoustic mass and stiffness
 /// projected in full since `Phi_f` is M_f-orthonormal only for the nominal design).
@@ -448,7 +533,8 @@ struct EntryModes {
     ybx: Mat<f64>,
     /// Exact eigenvalue.
     lambda: f64,
-    complex: Vec<faer::c64>,
+    /// The exact damped eigenpair (`damped`).
+    damped: Option<DampedPair>,
 }
 
 fn entry_modes(system: &TyreSystem, solved: &super::modes::SolvedModes) -> Result<Vec<EntryModes>> {
@@ -465,221 +551,25 @@ fn entry_modes(system: &TyreSystem, solved: &super::modes::SolvedModes) -> Resul
             let block = members[0].block;
             let (x, y, lambda) = refine(system, block, &q, w * w)?;
             let (_, bx) = apply_pencil(&system.blocks[block].matrices, &x);
+            let damped = match solved.complex[r].iter().flatten().next() {
+                Some(c) => Some(refine_damped(
+                    &system.blocks[block].matrices,
+                    c.eigenvalue,
+                    &x,
+                    &y,
+                )?),
+                None => None,
+            };
             Ok(EntryModes {
                 block,
                 ybx: left_product(&y, &bx),
                 x,
                 y,
                 lambda,
-                complex: solved.complex[r]
-                    .iter()
-                    .filter_map(|c| c.as_ref().map(|c| c.eigenvalue))
-                    .collect(),
+                damped,
             })
         })
         .collect()
-}
-
-/// Triplets of a sparse matrix placed at `(r0, c0)` with factor `scale`.
-fn push_triplets(
-    out: &mut Vec<Triplet<usize, usize, f64>>,
-    a: &SparseColMat<usize, f64>,
-    r0: usize,
-    c0: usize,
-    scale: f64,
-    transpose: bool,
-) {
-    let sym = a.symbolic();
-    for j in 0..a.ncols() {
-        let start = sym.col_ptr()[j];
-        let end = match sym.col_nnz() {
-            Some(nnz) => start + nnz[j],
-            None => sym.col_ptr()[j + 1],
-        };
-        for e in start..end {
-            let i = sym.row_idx()[e];
-            let v = scale * a.val()[e];
-            if transpose {
-                out.push(Triplet::new(r0 + j, c0 + i, v));
-            } else {
-                out.push(Triplet::new(r0 + i, c0 + j, v));
-            }
-        }
-    }
-}
-
-/// `A - sigma B` of a block's u-p eigenproblem (module docs) as one sparse matrix.
-fn shifted_pencil(m: &SystemMatrices, sigma: f64) -> Result<SparseColMat<usize, f64>> {
-    let ns = m.mass.nrows();
-    let nf = m.cavity.as_ref().map_or(0, |c| c.mass.nrows());
-    let mut t = Vec::new();
-    push_triplets(&mut t, &m.tangent, 0, 0, 1.0, false);
-    push_triplets(&mut t, &m.mass, 0, 0, -sigma, false);
-    if let Some(c) = &m.cavity {
-        push_triplets(&mut t, &c.coupling, 0, ns, -1.0, false);
-        push_triplets(&mut t, &c.stiffness, ns, ns, 1.0, false);
-        push_triplets(&mut t, &c.mass, ns, ns, -sigma, false);
-        push_triplets(&mut t, &c.coupling, ns, 0, -sigma, true);
-    }
-    SparseColMat::try_new_from_triplets(ns + nf, ns + nf, &t)
-        .map_err(|e| Error::Solve(format!("shifted block matrix: {e:?}")))
-}
-
-/// `A X` and `B X` of a block's u-p eigenproblem for full block vectors `X` (columns).
-fn apply_pencil(m: &SystemMatrices, x: &Mat<f64>) -> (Mat<f64>, Mat<f64>) {
-    let ns = m.mass.nrows();
-    let xs = x.get(0..ns, ..).to_owned();
-    let mut ax = Mat::<f64>::zeros(x.nrows(), x.ncols());
-    let mut bx = Mat::<f64>::zeros(x.nrows(), x.ncols());
-    ax.get_mut(0..ns, ..).copy_from(spmm(&m.tangent, &xs));
-    bx.get_mut(0..ns, ..).copy_from(spmm(&m.mass, &xs));
-    if let Some(c) = &m.cavity {
-        let xp = x.get(ns.., ..).to_owned();
-        let sp = spmm(&c.coupling, &xp);
-        let mut a_s = ax.get(0..ns, ..).to_owned();
-        a_s -= &sp;
-        ax.get_mut(0..ns, ..).copy_from(&a_s);
-        ax.get_mut(ns.., ..).copy_from(spmm(&c.stiffness, &xp));
-        let mut b_p = spmm(&c.mass, &xp);
-        b_p += transpose_times(&c.coupling, &xs);
-        bx.get_mut(ns.., ..).copy_from(&b_p);
-    }
-    (ax, bx)
-}
-
-/// `A^T X` for a sparse `A`.
-fn transpose_times(a: &SparseColMat<usize, f64>, x: &Mat<f64>) -> Mat<f64> {
-    let sym = a.symbolic();
-    let mut out = Mat::<f64>::zeros(a.ncols(), x.ncols());
-    for j in 0..a.ncols() {
-        let start = sym.col_ptr()[j];
-        let end = match sym.col_nnz() {
-            Some(nnz) => start + nnz[j],
-            None => sym.col_ptr()[j + 1],
-        };
-        for e in start..end {
-            let i = sym.row_idx()[e];
-            let v = a.val()[e];
-            for k in 0..x.ncols() {
-                out[(j, k)] += v * x[(i, k)];
-            }
-        }
-    }
-    out
-}
-
-/// `Y^T (A X)` for a block.
-fn left_product(y: &Mat<f64>, ax: &Mat<f64>) -> Mat<f64> {
-    y.transpose() * ax
-}
-
-/// The exact right and left eigenvectors of one (possibly double) mode of a block, by
-/// inverse iteration from the reduced model's shapes (module docs), and the exact eigenvalue.
-fn refine(
-    system: &TyreSystem,
-    block: usize,
-    q: &Mat<f64>,
-    lambda: f64,
-) -> Result<(Mat<f64>, Mat<f64>, f64)> {
-    let b = &system.blocks[block];
-    let m = &b.matrices;
-    let ns = m.mass.nrows();
-    let nf = m.cavity.as_ref().map_or(0, |c| c.mass.nrows());
-    let ms = b.structural_size();
-    let d = q.ncols();
-    // expand the reduced shapes: [V q_s; Phi_f q_f]
-    let mut x = Mat::<f64>::zeros(ns + nf, d);
-    x.get_mut(0..ns, ..).copy_from(&b.basis * q.get(0..ms, ..));
-    if let Some(a) = &b.acoustic {
-        x.get_mut(ns.., ..)
-            .copy_from(&a.shapes * q.get(ms..ms + a.shapes.ncols(), ..));
-    }
-    let c = shifted_pencil(m, lambda)?;
-    let symbolic = SymbolicLu::try_new(c.symbolic())
-        .map_err(|e| Error::Solve(format!("symbolic LU: {e:?}")))?;
-    let lu = Lu::try_new_with_symbolic(symbolic, c.as_ref())
-        .map_err(|e| Error::Solve(format!("LU of the shifted block: {e:?}")))?;
-    let orthonormalize = |v: &mut Mat<f64>| {
-        for j in 0..v.ncols() {
-            for k in 0..j {
-                let dot: f64 = (0..v.nrows()).map(|i| v[(i, j)] * v[(i, k)]).sum();
-                for i in 0..v.nrows() {
-                    v[(i, j)] -= dot * v[(i, k)];
-                }
-            }
-            let n = (0..v.nrows())
-                .map(|i| v[(i, j)].powi(2))
-                .sum::<f64>()
-                .sqrt();
-            if n > 0.0 {
-                for i in 0..v.nrows() {
-                    v[(i, j)] /= n;
-                }
-            }
-        }
-    };
-    orthonormalize(&mut x);
-    let mut y = x.clone();
-    let mut lam = lambda;
-    for _ in 0..6 {
-        let (_, bx) = apply_pencil(m, &x);
-        let mut nx = bx;
-        lu.solve_in_place_with_conj(Conj::No, nx.as_mut());
-        orthonormalize(&mut nx);
-        x = nx;
-        // left: (A - sigma B)^T y_new = B^T y
-        let mut ny = transpose_b(m, &y);
-        lu.solve_transpose_in_place_with_conj(Conj::No, ny.as_mut());
-        orthonormalize(&mut ny);
-        y = ny;
-        let (ax, bx) = apply_pencil(m, &x);
-        let ybx = left_product(&y, &bx);
-        let yax = left_product(&y, &ax);
-        let r = ybx.partial_piv_lu().solve(&yax);
-        lam = (0..d).map(|i| r[(i, i)]).sum::<f64>() / d as f64;
-        // right residual |A x - lam B x| / |A x|
-        let res = &ax - &bx * lam;
-        let rel = res.norm_l2() / ax.norm_l2().max(f64::MIN_POSITIVE);
-        if rel < 1e-10 {
-            break;
-        }
-    }
-    if !(lam.is_finite() && (lam / lambda - 1.0).abs() < 1e-2) {
-        return Err(Error::Solve(format!(
-            "inverse iteration of the mode at {:.3} Hz left it ({:.3} Hz)",
-            lambda.sqrt() / std::f64::consts::TAU,
-            lam.max(0.0).sqrt() / std::f64::consts::TAU
-        )));
-    }
-    Ok((x, y, lam))
-}
-
-/// `B^T Y` of a block's u-p pencil: `[M^T, S; 0, M_f^T] Y` (M and M_f symmetric).
-fn transpose_b(m: &SystemMatrices, y: &Mat<f64>) -> Mat<f64> {
-    let ns = m.mass.nrows();
-    let ys = y.get(0..ns, ..).to_owned();
-    let mut out = Mat::<f64>::zeros(y.nrows(), y.ncols());
-    let mut top = spmm(&m.mass, &ys);
-    if let Some(c) = &m.cavity {
-        let yp = y.get(ns.., ..).to_owned();
-        top += spmm(&c.coupling, &yp);
-        out.get_mut(ns.., ..).copy_from(spmm(&c.mass, &yp));
-    }
-    out.get_mut(0..ns, ..).copy_from(&top);
-    out
-}
-
-/// The complex eigenvalue among `eigenvalues` (of a perturbed reduced model) nearest `s0`.
-fn nearest_complex(eigenvalues: &[faer::c64], s0: faer::c64) -> Result<faer::c64> {
-    eigenvalues
-        .iter()
-        .copied()
-        .min_by(|a, b| (*a - s0).norm().total_cmp(&(*b - s0).norm()))
-        .ok_or_else(|| Error::Solve("no complex mode in the perturbed reduced model".into()))
-}
-
-fn damping_ratio(s: faer::c64) -> f64 {
-    -s.re / s.norm()
 }
 
 /// The sensitivity table of `config` (module docs).
@@ -753,12 +643,12 @@ pub fn sensitivity_analysis(
         // both perturbed designs must be valid
         config_at(&base, d.key, nominal + step)?;
         config_at(&base, d.key, nominal - step)?;
-        let method = if d.prestate_only || options.method == MethodChoice::Whole {
-            Method::Whole
+        let (method, matrices) = if options.method == MethodChoice::Whole {
+            (Method::Whole, MatrixDerivative::None)
         } else {
-            Method::Eigen
+            (Method::Eigen, matrix_derivative(d, &base, options.damped))
         };
-        plan.push((*d, nominal, step, method));
+        plan.push((*d, nominal, step, method, matrices));
     }
     // the nominal design: enough modes to pass f_max
     let mut count = 40;
@@ -804,12 +694,84 @@ pub fn sensitivity_analysis(
     let bar = crate::progress::stage_with_length("parameters", plan.len() as u64);
     let mut columns = Vec::new();
     let mut params = Vec::new();
-    for (d, value, step, method) in &plan {
+    // the nominal parts' block matrices the scaled derivatives need, built on first use
+    let mut parts = PartBlocks::default();
+    for (d, value, step, method, matrices) in &plan {
+        // `--solver auto` on a model that is not periodic took the 3-D path
+        let matrices = &match (*matrices, nominal.system.cyclic.is_some()) {
+            (MatrixDerivative::ReinflatedInPlace, false) => MatrixDerivative::Reinflated,
+            (m, _) => m,
+        };
         let t = Instant::now();
         let plus = config_at(&base, d.key, value + step)?;
         let minus = config_at(&base, d.key, value - step)?;
         let ((freq, damp), rebuild_s) = match method {
-            Method::Eigen => eigen_column(&nominal, &plus, &minus, *step, options.damped)?,
+            Method::Eigen => {
+                let t_rebuild = Instant::now();
+                let relative = step / value;
+                let perturbed = match matrices {
+                    MatrixDerivative::Zero => None,
+                    MatrixDerivative::Scaled => Some((
+                        scaled_blocks(&nominal.system, &mut parts, d.enters, relative)?,
+                        scaled_blocks(&nominal.system, &mut parts, d.enters, -relative)?,
+                    )),
+                    MatrixDerivative::Rebuilt | MatrixDerivative::None => {
+                        let (mp, mm) = rayon::join(
+                            || block_matrices(&plus, &nominal.system),
+                            || block_matrices(&minus, &nominal.system),
+                        );
+                        Some((mp?, mm?))
+                    }
+                    MatrixDerivative::ReinflatedInPlace => {
+                        let change = in_place_change(d.key, &base).ok_or_else(|| {
+                            Error::Solve(format!("internal: {} has no in-place change", d.key))
+                        })?;
+                        let sector = parts.model(&nominal.system);
+                        let (mp, mm) = rayon::join(
+                            || {
+                                reinflated_in_place(
+                                    &nominal.system,
+                                    sector,
+                                    change,
+                                    &base,
+                                    relative,
+                                )
+                            },
+                            || {
+                                reinflated_in_place(
+                                    &nominal.system,
+                                    sector,
+                                    change,
+                                    &base,
+                                    -relative,
+                                )
+                            },
+                        );
+                        Some((mp?, mm?))
+                    }
+                    MatrixDerivative::Reinflated => {
+                        let (mp, mm) = rayon::join(
+                            || block_matrices_on_nominal_geometry(&plus, &nominal.system),
+                            || block_matrices_on_nominal_geometry(&minus, &nominal.system),
+                        );
+                        Some((mp?, mm?))
+                    }
+                };
+                let rebuild_s = t_rebuild.elapsed().as_secs_f64();
+                match perturbed {
+                    None => (
+                        (
+                            vec![Some(0.0); nominal.members.len()],
+                            vec![None; nominal.members.len()],
+                        ),
+                        rebuild_s,
+                    ),
+                    Some((mp, mm)) => (
+                        eigen_column(&nominal, &mp, &mm, *step, options.damped)?,
+                        rebuild_s,
+                    ),
+                }
+            }
             Method::Whole => whole_column(&nominal, &plus, &minus, *step, count, options)?,
         };
         // normalize: (p / f) df/dp and (p / zeta) dzeta/dp
@@ -834,6 +796,7 @@ pub fn sensitivity_analysis(
             nominal: *value,
             step: *step,
             method: *method,
+            matrices: *matrices,
             time_s: t.elapsed().as_secs_f64(),
             rebuild_s,
         });
@@ -879,46 +842,16 @@ type Column = (Vec<Option<f64>>, Vec<Option<f64>>);
 /// their whole analyses).
 type TimedColumn = (Column, f64);
 
-/// `df/dp` and `dzeta/dp` of every nominal mode by eigenvalue derivatives (module docs).
+/// `df/dp` and `dzeta/dp` of every nominal mode by eigenvalue derivatives (module docs), from
+/// the block matrices at `p + dp` (`mp`) and `p - dp` (`mm`).
 fn eigen_column(
     nominal: &Nominal,
-    plus: &Config,
-    minus: &Config,
+    mp: &[SystemMatrices],
+    mm: &[SystemMatrices],
     step: f64,
     damped: bool,
-) -> Result<TimedColumn> {
-    let t_rebuild = Instant::now();
-    let (mp, mm) = rayon::join(
-        || block_matrices(plus, &nominal.system),
-        || block_matrices(minus, &nominal.system),
-    );
-    let (mp, mm) = (mp?, mm?);
-    let rebuild_s = t_rebuild.elapsed().as_secs_f64();
+) -> Result<Column> {
     use rayon::prelude::*;
-    // the complex eigenvalues of the perturbed reduced models, once per block that holds a
-    // nominal mode (the modes of one block share them)
-    let used: Vec<bool> = (0..nominal.system.blocks.len())
-        .map(|b| damped && nominal.members.iter().any(|m| m.block == b))
-        .collect();
-    let complex: Vec<Option<(Vec<faer::c64>, Vec<faer::c64>)>> = nominal
-        .system
-        .blocks
-        .par_iter()
-        .zip(mp.par_iter().zip(mm.par_iter()))
-        .zip(&used)
-        .map(|((b, (p, m)), &used)| {
-            if !used {
-                return Ok(None);
-            }
-            let eigenvalues = |r: ReducedModel| -> Result<Vec<faer::c64>> {
-                Ok(r.complex_modes()?.iter().map(|m| m.eigenvalue).collect())
-            };
-            Ok(Some((
-                eigenvalues(project_on(b, p))?,
-                eigenvalues(project_on(b, m))?,
-            )))
-        })
-        .collect::<Result<_>>()?;
     let scale = 1.0 / (2.0 * step);
     let columns: Vec<Result<(Option<f64>, Option<f64>)>> = nominal
         .members
@@ -932,11 +865,20 @@ fn eigen_column(
             let dl = (0..d).map(|i| r[(i, i)]).sum::<f64>() / d as f64;
             let f = m.lambda.sqrt() / std::f64::consts::TAU;
             let df = dl / (8.0 * std::f64::consts::PI.powi(2) * f);
-            let dz = match (&complex[m.block], m.complex.first()) {
-                (Some((sp, sm)), Some(&s0)) => {
-                    let zp = damping_ratio(nearest_complex(sp, s0)?);
-                    let zm = damping_ratio(nearest_complex(sm, s0)?);
-                    Some((zp - zm) * scale)
+            let dz = match (&m.damped, damped) {
+                (Some(pair), true) => {
+                    // ds = -trace((Y^T T'(s) X)^-1 Y^T dT(s) X) / d (module docs)
+                    let tp = apply_quadratic(&mp[m.block], pair.s, &pair.x);
+                    let tm = apply_quadratic(&mm[m.block], pair.s, &pair.x);
+                    let dt = (&tp - &tm) * faer::Scale(c64::new(scale, 0.0));
+                    let g = pair.y.transpose() * &dt;
+                    let r = pair.slope.partial_piv_lu().solve(&g);
+                    let mut trace = c64::new(0.0, 0.0);
+                    for i in 0..d {
+                        trace += r[(i, i)];
+                    }
+                    let ds = -trace / c64::new(d as f64, 0.0);
+                    Some(damping_ratio_derivative(pair.s, ds))
                 }
                 _ => None,
             };
@@ -950,7 +892,7 @@ fn eigen_column(
         freq.push(f);
         damp.push(z);
     }
-    Ok(((freq, damp), rebuild_s))
+    Ok((freq, damp))
 }
 
 /// `df/dp` and `dzeta/dp` of every nominal mode by central differences of whole analyses.
@@ -1100,10 +1042,19 @@ impl SensitivityReport {
                 p.key,
                 p.symbol,
                 p.nominal,
-                match p.method {
-                    Method::Eigen =>
-                        "eigenvalue derivative (central differences of the assembled matrices)",
-                    Method::Whole => "central differences of whole analyses",
+                match (p.method, p.matrices) {
+                    (Method::Whole, _) | (_, MatrixDerivative::None) =>
+                        "central differences of whole analyses",
+                    (_, MatrixDerivative::Rebuilt) =>
+                        "eigenvalue derivative, matrices of the rebuilt model",
+                    (_, MatrixDerivative::Reinflated) =>
+                        "eigenvalue derivative, matrices of the re-inflated structure",
+                    (_, MatrixDerivative::ReinflatedInPlace) =>
+                        "eigenvalue derivative, tangent of the re-inflated nominal sector",
+                    (_, MatrixDerivative::Scaled) =>
+                        "eigenvalue derivative, exact scaling of one part's matrix",
+                    (_, MatrixDerivative::Zero) =>
+                        "eigenvalue derivative, A and B independent of it (zero)",
                 },
                 p.step,
                 p.time_s,
