@@ -155,13 +155,13 @@ pub struct EigenMatrices {
 /// pattern and assembles the mass: the matrices of [`EigenMatrices`].
 pub fn eigen_matrices(model: &StructuralModel, prestate: &Prestate) -> Result<EigenMatrices> {
     let (sym, anti) = model
-        .pattern
+        .pattern()
         .symmetric_split(prestate.tangent.val())
         .ok_or_else(|| Error::Solve("tangent pattern is not structurally symmetric".into()))?;
     let antisymmetric_max = anti.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     Ok(EigenMatrices {
-        stiffness: model.pattern.to_faer(sym),
-        antisymmetric: model.pattern.to_faer(anti),
+        stiffness: model.pattern().to_faer(sym),
+        antisymmetric: model.pattern().to_faer(anti),
         mass: model.mass(),
         antisymmetric_max,
     })

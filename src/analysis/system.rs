@@ -209,8 +209,9 @@ pub struct TyreSystem {
     pub path: SolverPath,
     /// Stage timings.
     pub timing: SystemTiming,
-    /// Structural mass (kept for energies and identification).
-    pub mass: SparseColMat<usize, f64>,
+    /// The whole model's structural mass ([`Self::mass`]), made on first use: the cyclic path
+    /// identifies and weighs its modes with each harmonic's own mass.
+    full_mass: std::sync::OnceLock<SparseColMat<usize, f64>>,
     /// The rim stations of the wheel's mode identification (flexible wheel).
     pub rim: Option<crate::post::identify_wheel::RimStations>,
     /// Whether modes are refined to exact eigenpairs of their block
@@ -622,7 +623,7 @@ impl TyreSystem {
             ),
         };
         timing.prestress_s = t1.elapsed().as_secs_f64();
-        let mass = structure.mass();
+        let full_mass = std::sync::OnceLock::new();
         let n_total = structure.n();
         let count = options.structural_modes;
         if count == 0 || count >= n_total {
@@ -645,7 +646,8 @@ impl TyreSystem {
         });
         let (blocks, path) = match (&cyclic, sector_matrices) {
             (None, _) | (_, None) => {
-                let full = SystemMatrices::of_model(&structure, &prestate, &mass, cavity.as_ref());
+                let mass = full_mass.get_or_init(|| structure.mass());
+                let full = SystemMatrices::of_model(&structure, &prestate, mass, cavity.as_ref());
                 let loads = sparse_loads(n_total, &options.static_corrections);
                 let order = |p: &[f64]| match &cavity {
                     Some(c) => pressure_order(&c.mesh, p, 24),
@@ -804,11 +806,17 @@ impl TyreSystem {
             path,
             timing,
             rim: rim_stations(&structure),
-            mass,
+            full_mass,
             structure,
             refine,
             exact_problems: (0..n_blocks).map(|_| std::sync::OnceLock::new()).collect(),
         })
+    }
+
+    /// The whole model's structural mass (shells and the sidewall's lumped mass), assembled
+    /// on first use.
+    pub fn mass(&self) -> &SparseColMat<usize, f64> {
+        self.full_mass.get_or_init(|| self.structure.mass())
     }
 
     /// Number of reduced coordinates over all blocks.
@@ -1560,7 +1568,7 @@ impl TyreSystem {
     pub fn physical_system(&self) -> Result<crate::solve::frf::PhysicalSystem> {
         crate::solve::frf::PhysicalSystem::coupled(
             &self.prestate.full_tangent(&self.structure),
-            &self.mass,
+            self.mass(),
             &self.structure.damping(),
             self.structure.gyroscopic().as_ref(),
             &self.structure.hysteretic_stiffness(),

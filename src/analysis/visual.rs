@@ -191,7 +191,7 @@ fn physical_complex(system: &TyreSystem, c: &ComplexMode) -> PhysicalComplex {
         a.iter().zip(b).map(|(&a, &b)| c64::new(a, b)).collect()
     };
     PhysicalComplex {
-        mx: zip(&spmv(&system.mass, &xr), &spmv(&system.mass, &xi)),
+        mx: zip(&spmv(system.mass(), &xr), &spmv(system.mass(), &xi)),
         x: zip(&xr, &xi),
         p: zip(&pr, &pi),
     }

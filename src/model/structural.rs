@@ -66,9 +66,10 @@ pub struct StructuralModel {
     pub edge_loads: Vec<f64>,
     /// Inflation pressure p (Pa).
     pub pressure: f64,
-    /// Sparsity pattern of all structural matrices.
-    pub pattern: SparsityPattern,
-    plan: ScatterPlan,
+    /// Sparsity pattern of all structural matrices and its scatter plan, made on first use
+    /// ([`Self::pattern`]): the cyclic path assembles only the sector model's matrices, so
+    /// the whole model's pattern is built only where a 3-D matrix is asked for.
+    assembly_pattern: std::sync::OnceLock<(SparsityPattern, ScatterPlan)>,
     /// Mass matrix kind of the shells.
     pub mass_kind: MassKind,
     /// The sidewall constants used (per unit ring area).
@@ -318,15 +319,6 @@ impl StructuralModel {
                 d
             })
             .collect();
-        let n = dofmap.n_free();
-        let blocks = || {
-            parts
-                .iter()
-                .flat_map(|p| p.assembly.blocks())
-                .chain(link_dofs.iter().map(|d| BlockDofs::square(d)))
-        };
-        let pattern = SparsityPattern::from_blocks(n, blocks());
-        let plan = ScatterPlan::new(&pattern, blocks());
         let first_link_block = parts.iter().map(|p| p.assembly.elements().len()).sum();
         Ok(StructuralModel {
             variant,
@@ -343,8 +335,7 @@ impl StructuralModel {
             } else {
                 0.0
             },
-            pattern,
-            plan,
+            assembly_pattern: std::sync::OnceLock::new(),
             mass_kind: match config.mesh.mass_matrix {
                 crate::config::MassMatrix::Lumped => MassKind::Lumped,
                 crate::config::MassMatrix::Consistent => MassKind::Consistent,
@@ -364,39 +355,75 @@ impl StructuralModel {
         let in_sector_0 = |theta: f64| {
             ((theta / alpha + 1e-6).floor() as i64).rem_euclid(sym.sectors() as i64) == 0
         };
-        let mut out = self.clone();
         let mut first_block = 0;
-        for part in &mut out.parts {
-            let keep: Vec<bool> = part
-                .mesh
-                .elements
-                .iter()
-                .map(|q| {
-                    let mut c = [0.0; 3];
-                    for &n in &q.nodes {
-                        for (k, ck) in c.iter_mut().enumerate() {
-                            *ck += 0.25 * part.mesh.nodes[n][k];
+        let parts = self
+            .parts
+            .iter()
+            .map(|part| {
+                let keep: Vec<bool> = part
+                    .mesh
+                    .elements
+                    .iter()
+                    .map(|q| {
+                        let mut c = [0.0; 3];
+                        for &n in &q.nodes {
+                            for (k, ck) in c.iter_mut().enumerate() {
+                                *ck += 0.25 * part.mesh.nodes[n][k];
+                            }
                         }
-                    }
-                    in_sector_0(crate::geometry::theta_of(&c))
-                })
-                .collect();
-            let map = part.assembly.retain_elements(&keep);
-            part.pressure_elements = part
-                .pressure_elements
-                .iter()
-                .filter_map(|&e| map.get(e).copied().flatten())
-                .collect();
-            part.first_block = first_block;
-            first_block += part.assembly.elements().len();
-        }
+                        in_sector_0(crate::geometry::theta_of(&c))
+                    })
+                    .collect();
+                let (assembly, map) = part.assembly.subset(&keep);
+                let sector_part = ShellPart {
+                    name: part.name,
+                    mesh: part.mesh.clone(),
+                    offset: part.offset,
+                    pressure_elements: part
+                        .pressure_elements
+                        .iter()
+                        .filter_map(|&e| map.get(e).copied().flatten())
+                        .collect(),
+                    pressure_surface: part.pressure_surface,
+                    loss_factor: part.loss_factor,
+                    first_block,
+                    assembly,
+                };
+                first_block += sector_part.assembly.elements().len();
+                sector_part
+            })
+            .collect();
         let master = |node: usize| sym.structural_sector(node) == 0;
-        let keep_links: Vec<bool> = out.links.iter().map(|l| master(l.node)).collect();
-        let mut it = keep_links.iter();
-        out.links.retain(|_| *it.next().unwrap_or(&false));
-        let mut it = keep_links.iter();
-        out.link_dofs.retain(|_| *it.next().unwrap_or(&false));
-        out.lumped_masses.retain(|&(node, _)| master(node));
+        let keep_links: Vec<bool> = self.links.iter().map(|l| master(l.node)).collect();
+        let kept = |k: &usize| keep_links[*k];
+        let mut out = StructuralModel {
+            variant: self.variant,
+            parts,
+            ring_grid: self.ring_grid.clone(),
+            dofmap: self.dofmap.clone(),
+            links: (0..self.links.len())
+                .filter(kept)
+                .map(|k| self.links[k].clone())
+                .collect(),
+            link_dofs: (0..self.links.len())
+                .filter(kept)
+                .map(|k| self.link_dofs[k].clone())
+                .collect(),
+            first_link_block: first_block,
+            lumped_masses: self
+                .lumped_masses
+                .iter()
+                .copied()
+                .filter(|&(node, _)| master(node))
+                .collect(),
+            edge_loads: self.edge_loads.clone(),
+            pressure: self.pressure,
+            // the sector's own pattern, made on first use
+            assembly_pattern: std::sync::OnceLock::new(),
+            mass_kind: self.mass_kind,
+            sidewall: self.sidewall,
+            spin_speed: self.spin_speed,
+        };
         for (eq, f) in out.edge_loads.iter_mut().enumerate() {
             if let crate::assembly::DofKind::Structural { node, .. } = out.dofmap.kinds()[eq] {
                 if !master(node) {
@@ -404,18 +431,32 @@ impl StructuralModel {
                 }
             }
         }
-        out.first_link_block = first_block;
-        let blocks = || {
-            out.parts
-                .iter()
-                .flat_map(|p| p.assembly.blocks())
-                .chain(out.link_dofs.iter().map(|d| BlockDofs::square(d)))
-        };
-        let pattern = SparsityPattern::from_blocks(out.n(), blocks());
-        let plan = ScatterPlan::new(&pattern, blocks());
-        out.pattern = pattern;
-        out.plan = plan;
         out
+    }
+
+    /// The sparsity pattern of all structural matrices of the model: the blocks of every shell
+    /// element of every part, then of every sidewall link (module docs), made on first use.
+    pub fn pattern(&self) -> &SparsityPattern {
+        &self.pattern_and_plan().0
+    }
+
+    /// The scatter plan of [`Self::pattern`], in the order of its blocks.
+    fn plan(&self) -> &ScatterPlan {
+        &self.pattern_and_plan().1
+    }
+
+    fn pattern_and_plan(&self) -> &(SparsityPattern, ScatterPlan) {
+        self.assembly_pattern.get_or_init(|| {
+            let blocks = || {
+                self.parts
+                    .iter()
+                    .flat_map(|p| p.assembly.blocks())
+                    .chain(self.link_dofs.iter().map(|d| BlockDofs::square(d)))
+            };
+            let pattern = SparsityPattern::from_blocks(self.n(), blocks());
+            let plan = ScatterPlan::new(&pattern, blocks());
+            (pattern, plan)
+        })
     }
 
     /// Number of free structural equations.
@@ -438,35 +479,35 @@ impl StructuralModel {
             } else {
                 l.stiffness_matrix()
             };
-            self.plan.add(values, self.first_link_block + k, &m);
+            self.plan().add(values, self.first_link_block + k, &m);
         }
     }
 
     /// Linear stiffness on the reference geometry: shells + sidewall springs.
     pub fn linear_stiffness(&self) -> SparseColMat<usize, f64> {
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         for p in &self.parts {
-            p.assembly.add_stiffness(&self.plan, p.first_block, &mut v);
+            p.assembly.add_stiffness(self.plan(), p.first_block, &mut v);
         }
         self.add_links(&mut v, false);
-        self.pattern.to_faer(v)
+        self.pattern().to_faer(v)
     }
 
     /// Hysteretic stiffness `sum_parts eta_part K_material,part` (the imaginary part of the
     /// complex stiffness for E* = E'(1 + j eta), Eqs. 23-24), from the material stiffness on
     /// the reference geometry (the prestrain of ~1 % changes it by O(1 %) of eta).
     pub fn hysteretic_stiffness(&self) -> SparseColMat<usize, f64> {
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         for p in &self.parts {
             if p.loss_factor > 0.0 {
                 let eta = p.loss_factor;
                 p.assembly
-                    .add_matrices(&self.plan, p.first_block, &mut v, |_, el| {
+                    .add_matrices(self.plan(), p.first_block, &mut v, |_, el| {
                         el.stiffness() * eta
                     });
             }
         }
-        self.pattern.to_faer(v)
+        self.pattern().to_faer(v)
     }
 
     /// Initial-stress stiffness of the resultants `stress[part][element][gauss point]` on the
@@ -475,19 +516,19 @@ impl StructuralModel {
         &self,
         stress: &[Vec<[ShellResultants; 4]>],
     ) -> SparseColMat<usize, f64> {
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         for (p, s) in self.parts.iter().zip(stress) {
             p.assembly
-                .add_geometric_stiffness(s, &self.plan, p.first_block, &mut v);
+                .add_geometric_stiffness(s, self.plan(), p.first_block, &mut v);
         }
-        self.pattern.to_faer(v)
+        self.pattern().to_faer(v)
     }
 
     /// Viscous damping of the sidewall dashpots.
     pub fn damping(&self) -> SparseColMat<usize, f64> {
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         self.add_links(&mut v, true);
-        self.pattern.to_faer(v)
+        self.pattern().to_faer(v)
     }
 
     /// Reference coordinates of every structural node (global numbering).
@@ -529,20 +570,20 @@ impl StructuralModel {
 
     /// Mass: shells (consistent or lumped) + the sidewall's lumped mass.
     pub fn mass(&self) -> SparseColMat<usize, f64> {
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         for p in &self.parts {
             p.assembly
-                .add_mass(self.mass_kind, &self.plan, p.first_block, &mut v);
+                .add_mass(self.mass_kind, self.plan(), p.first_block, &mut v);
         }
         for &(node, m) in &self.lumped_masses {
             for c in 0..3 {
                 if let Some(eq) = self.dofmap.structural(node, c) {
-                    let s = self.pattern.slot(eq, eq).expect("diagonal in pattern");
+                    let s = self.pattern().slot(eq, eq).expect("diagonal in pattern");
                     v[s] += m;
                 }
             }
         }
-        self.pattern.to_faer(v)
+        self.pattern().to_faer(v)
     }
 
     /// Out-of-balance force `lambda (f_pressure(u) + f_edge) - f_int(u) - K_spring u` and the
@@ -555,13 +596,13 @@ impl StructuralModel {
         load_factor: f64,
     ) -> (Vec<f64>, SparseColMat<usize, f64>) {
         let n = self.n();
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         let mut f_int = vec![0.0; n];
         let mut f_ext: Vec<f64> = self.edge_loads.iter().map(|f| load_factor * f).collect();
         for (p, st) in self.parts.iter().zip(states) {
             p.assembly.add_internal_force_and_tangent(
                 st,
-                &self.plan,
+                self.plan(),
                 p.first_block,
                 &mut v,
                 &mut f_int,
@@ -571,7 +612,7 @@ impl StructuralModel {
         // linear springs: f = K_s u
         for (k, l) in self.links.iter().enumerate() {
             let m = l.stiffness_matrix();
-            self.plan.add(&mut v, self.first_link_block + k, &m);
+            self.plan().add(&mut v, self.first_link_block + k, &m);
             let d = &self.link_dofs[k];
             let nd = d.len();
             for (i, di) in d.iter().enumerate() {
@@ -613,7 +654,7 @@ impl StructuralModel {
             }
         }
         let r = f_ext.iter().zip(&f_int).map(|(a, b)| a - b).collect();
-        (r, self.pattern.to_faer(v))
+        (r, self.pattern().to_faer(v))
     }
 
     /// Adds part `p`'s follower-pressure load `lambda p` on its loaded elements (at the state
@@ -633,7 +674,7 @@ impl StructuralModel {
                 load_factor * self.pressure,
                 p.pressure_surface,
                 Some(&p.pressure_elements),
-                &self.plan,
+                self.plan(),
                 p.first_block,
                 v,
                 f,
@@ -651,12 +692,12 @@ impl StructuralModel {
         states: &[ShellMeshState],
         load_factor: f64,
     ) -> SparseColMat<usize, f64> {
-        let mut v = self.pattern.zeros();
+        let mut v = self.pattern().zeros();
         let mut f = vec![0.0; self.n()];
         for (p, st) in self.parts.iter().zip(states) {
             self.add_inflation_pressure(p, st, load_factor, &mut v, &mut f);
         }
-        self.pattern.to_faer(v)
+        self.pattern().to_faer(v)
     }
 
     /// Applies an increment (by equation) to the part states.

@@ -258,10 +258,10 @@ pub fn symmetric_pencil_modes(
 pub fn symmetric_part(run: &RingRun) -> faer::sparse::SparseColMat<usize, f64> {
     let (sym, _) = run
         .model
-        .pattern
+        .pattern()
         .symmetric_split(run.prestate.tangent.val())
         .expect("structurally symmetric pattern");
-    run.model.pattern.to_faer(sym)
+    run.model.pattern().to_faer(sym)
 }
 
 /// The tangent without the pressure's load stiffness (the pressure as a dead load): material

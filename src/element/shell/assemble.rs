@@ -212,6 +212,39 @@ impl ShellAssembly {
         map
     }
 
+    /// The assembly of the elements `e` with `keep[e]` (in their order) and the map from old
+    /// to new element numbers: [`Self::retain_elements`] on a copy, without copying the
+    /// elements dropped (a sector of a cyclic model keeps 1/N of them).
+    pub fn subset(&self, keep: &[bool]) -> (Self, Vec<Option<usize>>) {
+        let kept = |e: &usize| keep.get(*e).copied().unwrap_or(false);
+        let elements = (0..self.elements.len())
+            .filter(kept)
+            .map(|e| self.elements[e].clone())
+            .collect();
+        let dofs = (0..self.dofs.len())
+            .filter(kept)
+            .map(|e| self.dofs[e])
+            .collect();
+        let mut next = 0;
+        let map = (0..self.elements.len())
+            .map(|e| {
+                kept(&e).then(|| {
+                    next += 1;
+                    next - 1
+                })
+            })
+            .collect();
+        (
+            ShellAssembly {
+                elements,
+                dofs,
+                node_offset: self.node_offset,
+                node_count: self.node_count,
+            },
+            map,
+        )
+    }
+
     /// The elements.
     pub fn elements(&self) -> &[Mitc4] {
         &self.elements
