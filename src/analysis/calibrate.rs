@@ -178,13 +178,26 @@ pub fn calibration_modes(
     variant: Variant,
     structural_modes: usize,
 ) -> Result<CalibrationModes> {
-    let system = TyreSystem::build(
+    Ok(calibration_modes_reusing(config, variant, structural_modes, None)?.0)
+}
+
+/// [`calibration_modes`] on a system built from the parts of `previous` (the system of the
+/// previous iterate) that the spring stiffnesses do not change
+/// ([`TyreSystem::build_reusing`], bit-identical), and that system for the next iterate.
+pub fn calibration_modes_reusing(
+    config: &Config,
+    variant: Variant,
+    structural_modes: usize,
+    previous: Option<TyreSystem>,
+) -> Result<(CalibrationModes, TyreSystem)> {
+    let system = TyreSystem::build_reusing(
         config,
         variant,
         &SystemOptions {
             structural_modes,
             ..Default::default()
         },
+        previous,
     )?;
     let undamped = system.undamped_modes()?;
     let complex = system.complex_modes()?;
@@ -229,12 +242,15 @@ pub fn calibration_modes(
     let a = find("axial")?;
     let t = find("torsion")?;
     let r = find("(1,0)")?;
-    Ok(CalibrationModes {
-        axial_hz: a.0,
-        torsion_hz: t.0,
-        translation_hz: r.0,
-        damping_ratios: [a.1, t.1, r.1],
-    })
+    Ok((
+        CalibrationModes {
+            axial_hz: a.0,
+            torsion_hz: t.0,
+            translation_hz: r.0,
+            damping_ratios: [a.1, t.1, r.1],
+        },
+        system,
+    ))
 }
 
 /// Updates the sidewall stiffness on the FE model so the damped axial, torsion and (1,0)
@@ -265,14 +281,18 @@ pub fn calibrate(config: &Config, params: &CalibrationParams) -> Result<Calibrat
     let mut steps: Vec<CalibrationStep> = Vec::new();
     let mut converged = false;
     let bar = crate::progress::stage_with_length("calibration", params.max_iterations as u64 + 1);
+    // the last iterate's system: its cavity, cyclic symmetry and rim stations serve the next
+    let mut previous: Option<TyreSystem> = None;
     for iteration in 0..=params.max_iterations {
         let t0 = std::time::Instant::now();
         let stiffness = SidewallStiffness::from_array(k);
-        let modes = calibration_modes(
+        let (modes, system) = calibration_modes_reusing(
             &with_stiffness(config, &stiffness),
             params.variant,
             params.structural_modes,
+            previous.take(),
         )?;
+        previous = Some(system);
         let f = modes.as_array();
         let errors = [0, 1, 2].map(|i| f[i] / target[i] - 1.0);
         bar.inc(1);

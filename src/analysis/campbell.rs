@@ -356,6 +356,7 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
     let mut stages = Vec::new();
     let mut solver = None;
     let count = request.spins.len();
+    let mut previous: Option<TyreSystem> = None;
     for (k, &spin) in request.spins.iter().enumerate() {
         let t = Instant::now();
         let mut c = config.clone();
@@ -365,7 +366,9 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
             speed_of_spin(spin, radius),
             k + 1
         ));
-        let system = TyreSystem::build(
+        // the previous speed's cavity, cyclic symmetry and rim stations serve this one (the
+        // spin changes none of them; bit-identical to a fresh build)
+        let system = TyreSystem::build_reusing(
             &c,
             request.variant,
             &SystemOptions {
@@ -373,6 +376,7 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
                 solver: request.solver,
                 ..Default::default()
             },
+            previous.take(),
         )?;
         let t_waves = Instant::now();
         let modes: Vec<RotatingMode> = rotating_modes(&system)?
@@ -389,6 +393,7 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
         }
         extend_tracks(&mut tracks, &modes, k, speed, count);
         solver.get_or_insert(system.path.clone());
+        previous = Some(system);
         seconds.push(t.elapsed().as_secs_f64());
     }
     let critical = critical_speeds(&tracks);

@@ -42,7 +42,7 @@ use crate::error::{Error, Result};
 use crate::model::cavity::CavityModel;
 use crate::model::matrices::{AcousticMatrices, SystemMatrices};
 use crate::model::prestress::{self, Prestate};
-use crate::model::sector::{CyclicOperators, CyclicSymmetry, Side};
+use crate::model::sector::{AcousticBlocks, CyclicOperators, CyclicSymmetry, Side};
 use crate::model::structural::StructuralModel;
 use crate::model::Variant;
 use crate::post::identify::ModeFamily;
@@ -217,6 +217,11 @@ pub struct TyreSystem {
     /// Whether modes are refined to exact eigenpairs of their block
     /// ([`SystemOptions::refine`]).
     pub refine: bool,
+    /// The config it was built from with the values a rebuild may change cleared
+    /// ([`Self::build_reusing`]).
+    reuse_key: Config,
+    /// The cavity's circulant blocks (cyclic path), kept for a rebuild.
+    acoustic_blocks: Option<AcousticBlocks>,
     /// Each block's exact eigenproblem (u-p system and symbolic LU), built on first use.
     exact_problems: Vec<std::sync::OnceLock<QuadraticEigenproblem>>,
 }
@@ -549,36 +554,89 @@ fn harmonic_threshold(
     Ok((hi, c_hi, analysis))
 }
 
+/// What a rebuild may take over from a previous system ([`TyreSystem::build_reusing`]).
+struct KeptParts {
+    cavity: Option<CavityModel>,
+    cyclic: Option<CyclicSymmetry>,
+    note: Option<String>,
+    rim: Option<crate::post::identify_wheel::RimStations>,
+    acoustic_blocks: Option<AcousticBlocks>,
+}
+
+/// `config` on `choice` with the values [`TyreSystem::build_reusing`] may change between
+/// builds cleared: the sidewall spring stiffnesses and the spin speed. Neither enters the
+/// meshes, the cavity model, the cyclic symmetry or the wheel's rim stations.
+fn reuse_key(config: &Config, choice: SolverChoice) -> Config {
+    let mut key = config.clone();
+    key.sidewall.axial_stiffness = None;
+    key.sidewall.tangential_stiffness = None;
+    key.sidewall.radial_stiffness = None;
+    key.tyre.rotation_speed = 0.0;
+    key.solver = choice;
+    key
+}
+
 impl TyreSystem {
     /// Builds, inflates and reduces the model of `variant` on the solver path of
     /// `options.solver` (or the config's).
     pub fn build(config: &Config, variant: Variant, options: &SystemOptions) -> Result<Self> {
+        Self::build_reusing(config, variant, options, None)
+    }
+
+    /// [`Self::build`], taking over from `previous` what does not change when only the
+    /// sidewall spring stiffnesses (a calibration iterate) or the spin speed (a Campbell
+    /// speed) differ: the cavity model, the cyclic symmetry, the cavity's circulant blocks and
+    /// the wheel's rim stations. The same operations on the same values as [`Self::build`],
+    /// so the results are bit-identical; when `previous` is of another variant, solver path
+    /// or config in any other value, everything is built anew.
+    pub fn build_reusing(
+        config: &Config,
+        variant: Variant,
+        options: &SystemOptions,
+        previous: Option<TyreSystem>,
+    ) -> Result<Self> {
         let t0 = Instant::now();
-        let structure = StructuralModel::build(config, variant)?;
-        let cavity = if variant.has_cavity() {
-            Some(CavityModel::build(config, &structure)?)
-        } else {
-            None
-        };
         let choice = options.solver.unwrap_or(config.solver);
-        let (cyclic, note) = match choice {
-            SolverChoice::ThreeD => (None, None),
-            SolverChoice::Auto | SolverChoice::Cyclic => {
-                let pressure_nodes: &[crate::geometry::Vec3] =
-                    cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
-                match crate::solve::cyclic::detect(
-                    &structure,
-                    pressure_nodes,
-                    &divisions(config, variant),
-                ) {
-                    Ok(sym) => (Some(sym), None),
-                    Err(why) if choice == SolverChoice::Cyclic => {
-                        return Err(Error::Input(format!(
-                            "--solver cyclic: the model is not rotationally periodic ({why}); use --solver 3d"
-                        )))
+        let key = reuse_key(config, choice);
+        let kept = previous
+            .filter(|p| p.variant == variant && p.reuse_key == key)
+            .map(|p| KeptParts {
+                cavity: p.cavity,
+                cyclic: p.cyclic,
+                note: p.path.note,
+                rim: p.rim,
+                acoustic_blocks: p.acoustic_blocks,
+            });
+        let structure = StructuralModel::build(config, variant)?;
+        let (cavity, cyclic, note, kept_rim, kept_acoustic) = match kept {
+            Some(k) => (k.cavity, k.cyclic, k.note, Some(k.rim), k.acoustic_blocks),
+            None => {
+                let cavity = if variant.has_cavity() {
+                    Some(CavityModel::build(config, &structure)?)
+                } else {
+                    None
+                };
+                let (cyclic, note) = match choice {
+                    SolverChoice::ThreeD => (None, None),
+                    SolverChoice::Auto | SolverChoice::Cyclic => {
+                        let pressure_nodes: &[crate::geometry::Vec3] =
+                            cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
+                        match crate::solve::cyclic::detect(
+                            &structure,
+                            pressure_nodes,
+                            &divisions(config, variant),
+                        ) {
+                            Ok(sym) => (Some(sym), None),
+                            Err(why) if choice == SolverChoice::Cyclic => {
+                                return Err(Error::Input(format!(
+                                    "--solver cyclic: the model is not rotationally periodic ({why}); use --solver 3d"
+                                )))
+                            }
+                            Err(why) => (None, Some(format!("not rotationally periodic: {why}"))),
+                        }
                     }
-                    Err(why) => (None, Some(format!("not rotationally periodic: {why}"))),
-                }
+                };
+                (cavity, cyclic, note, None, None)
             }
         };
         let mut timing = SystemTiming {
@@ -597,20 +655,16 @@ impl TyreSystem {
                     config.prestress.nonlinear,
                     config.prestress.load_steps,
                 )?;
+                // the acoustic matrices go in as their circulant blocks (`CyclicOperators`)
                 let matrices = SystemMatrices {
                     tangent: cp.tangent,
                     mass: sector.mass(),
                     damping: sector.damping(),
                     hysteretic: sector.hysteretic_stiffness(),
-                    cavity: cavity.as_ref().map(|c| AcousticMatrices {
-                        stiffness: c.stiffness.clone(),
-                        mass: c.mass.clone(),
-                        coupling: c.coupling.clone(),
-                        loss_factor: c.loss_factor,
-                    }),
+                    cavity: None,
                     gyroscopic: sector.gyroscopic(),
                 };
-                (cp.prestate, Some((matrices, cp.rows)))
+                (cp.prestate, Some((matrices, cp.rows, cp.sector_plan)))
             }
             None => (
                 prestress::inflate(
@@ -644,6 +698,7 @@ impl TyreSystem {
                 .map(|&eq| part_of_equation(eq))
                 .collect()
         });
+        let mut acoustic_blocks = None;
         let (blocks, path) = match (&cyclic, sector_matrices) {
             (None, _) | (_, None) => {
                 let mass = full_mass.get_or_init(|| structure.mass());
@@ -681,10 +736,28 @@ impl TyreSystem {
                     },
                 )
             }
-            (Some(sym), Some((sector, rows))) => {
+            (Some(sym), Some((sector, rows, sector_plan))) => {
                 use rayon::prelude::*;
                 let t2 = Instant::now();
-                let ops = CyclicOperators::new(sym, &sector, rows);
+                let acoustic = kept_acoustic.or_else(|| {
+                    cavity.as_ref().map(|c| {
+                        CyclicOperators::acoustic_blocks(
+                            sym,
+                            &c.stiffness,
+                            &c.mass,
+                            &c.coupling,
+                            c.loss_factor,
+                        )
+                    })
+                });
+                let ops = CyclicOperators::with_acoustic(
+                    sym,
+                    &sector,
+                    rows,
+                    sector_plan.as_ref(),
+                    acoustic,
+                );
+                acoustic_blocks = ops.acoustic().cloned();
                 drop(sector);
                 let harmonics: Vec<usize> = sym.harmonics().collect();
                 let matrices: Vec<SystemMatrices> =
@@ -805,8 +878,10 @@ impl TyreSystem {
             blocks,
             path,
             timing,
-            rim: rim_stations(&structure),
+            rim: kept_rim.unwrap_or_else(|| rim_stations(&structure)),
             full_mass,
+            reuse_key: key,
+            acoustic_blocks,
             structure,
             refine,
             exact_problems: (0..n_blocks).map(|_| std::sync::OnceLock::new()).collect(),

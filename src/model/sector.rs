@@ -778,53 +778,117 @@ pub struct CyclicOperators {
     mass: CirculantBlocks,
     damping: CirculantBlocks,
     hysteretic: CirculantBlocks,
-    cavity: Option<(CirculantBlocks, CirculantBlocks, CirculantBlocks, f64)>,
+    cavity: Option<AcousticBlocks>,
     gyroscopic: Option<CirculantBlocks>,
 }
+
+/// The circulant blocks of a cavity's `K_f`, `M_f` and `S`, and its loss factor.
+pub type AcousticBlocks = (CirculantBlocks, CirculantBlocks, CirculantBlocks, f64);
 
 impl CyclicOperators {
     /// The blocks of a model's matrices: the tangent as `tangent_rows` says, the other
     /// structural ones of a sector model ([`Rows::Sector`]), the acoustic ones of the whole
     /// cavity ([`Rows::MasterRowsOfFullModel`]).
     pub fn new(sym: &CyclicSymmetry, full: &SystemMatrices, tangent_rows: Rows) -> Self {
+        let acoustic = full
+            .cavity
+            .as_ref()
+            .map(|c| Self::acoustic_blocks(sym, &c.stiffness, &c.mass, &c.coupling, c.loss_factor));
+        Self::with_acoustic(sym, full, tangent_rows, None, acoustic)
+    }
+
+    /// [`Self::new`] with the acoustic blocks given ([`Self::acoustic_blocks`], e.g. kept
+    /// from a previous build of the same cavity; `full.cavity` is then not read) and, when
+    /// known, the circulant plan of the sector pattern (the prestate's Newton solve made it
+    /// for the sector tangent). The sector model's matrices (tangent, mass, damping,
+    /// hysteretic and gyroscopic) all have its one assembly pattern, so one plan maps them
+    /// all: the same sums in the same order as a plan made for each ([`CirculantPlan::blocks`]).
+    pub fn with_acoustic(
+        sym: &CyclicSymmetry,
+        full: &SystemMatrices,
+        tangent_rows: Rows,
+        sector_plan: Option<&CirculantPlan>,
+        acoustic: Option<AcousticBlocks>,
+    ) -> Self {
+        let own_plan;
+        let plan = match sector_plan {
+            Some(p) if p.fits(&full.mass) => p,
+            _ => {
+                own_plan =
+                    sym.circulant_plan(&full.mass, Side::Structural, Side::Structural, Rows::Sector);
+                &own_plan
+            }
+        };
         let ss = |a: &SparseColMat<usize, f64>| {
-            sym.circulant_blocks(a, Side::Structural, Side::Structural, Rows::Sector)
+            if plan.fits(a) {
+                plan.blocks(a)
+            } else {
+                sym.circulant_blocks(a, Side::Structural, Side::Structural, Rows::Sector)
+            }
         };
         CyclicOperators {
-            tangent: sym.circulant_blocks(
-                &full.tangent,
-                Side::Structural,
-                Side::Structural,
-                tangent_rows,
-            ),
+            tangent: match tangent_rows {
+                Rows::Sector => ss(&full.tangent),
+                Rows::MasterRowsOfFullModel => sym.circulant_blocks(
+                    &full.tangent,
+                    Side::Structural,
+                    Side::Structural,
+                    tangent_rows,
+                ),
+            },
             mass: ss(&full.mass),
             damping: ss(&full.damping),
             hysteretic: ss(&full.hysteretic),
             // `G` commutes with the rotations about the axis (`S` is their generator), so it
             // has circulant blocks like every other matrix; its harmonic real forms are skew
             gyroscopic: full.gyroscopic.as_ref().map(ss),
-            cavity: full.cavity.as_ref().map(|c| {
-                let pp = |a: &SparseColMat<usize, f64>| {
-                    sym.circulant_blocks(
-                        a,
-                        Side::Pressure,
-                        Side::Pressure,
-                        Rows::MasterRowsOfFullModel,
-                    )
-                };
-                (
-                    pp(&c.stiffness),
-                    pp(&c.mass),
-                    sym.circulant_blocks(
-                        &c.coupling,
-                        Side::Structural,
-                        Side::Pressure,
-                        Rows::MasterRowsOfFullModel,
-                    ),
-                    c.loss_factor,
-                )
-            }),
+            cavity: acoustic,
         }
+    }
+
+    /// The circulant blocks of the whole cavity's `K_f`, `M_f` (one pattern, one plan) and
+    /// `S`, with the air's loss factor.
+    pub fn acoustic_blocks(
+        sym: &CyclicSymmetry,
+        stiffness: &SparseColMat<usize, f64>,
+        mass: &SparseColMat<usize, f64>,
+        coupling: &SparseColMat<usize, f64>,
+        loss_factor: f64,
+    ) -> AcousticBlocks {
+        let plan = sym.circulant_plan(
+            stiffness,
+            Side::Pressure,
+            Side::Pressure,
+            Rows::MasterRowsOfFullModel,
+        );
+        let pp = |a: &SparseColMat<usize, f64>| {
+            if plan.fits(a) {
+                plan.blocks(a)
+            } else {
+                sym.circulant_blocks(
+                    a,
+                    Side::Pressure,
+                    Side::Pressure,
+                    Rows::MasterRowsOfFullModel,
+                )
+            }
+        };
+        (
+            pp(stiffness),
+            pp(mass),
+            sym.circulant_blocks(
+                coupling,
+                Side::Structural,
+                Side::Pressure,
+                Rows::MasterRowsOfFullModel,
+            ),
+            loss_factor,
+        )
+    }
+
+    /// The acoustic blocks ([`Self::acoustic_blocks`]), to keep for another build.
+    pub fn acoustic(&self) -> Option<&AcousticBlocks> {
+        self.cavity.as_ref()
     }
 
     /// The real-form matrices of harmonic `n` (module docs).

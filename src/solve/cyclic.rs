@@ -117,6 +117,9 @@ pub struct CyclicPrestate {
     pub tangent: SparseColMat<usize, f64>,
     /// Which rows of `tangent` hold its circulant blocks.
     pub rows: Rows,
+    /// The circulant plan of the sector model's pattern, when the Newton solve made one
+    /// (every sector matrix has that pattern: [`crate::model::sector::CyclicOperators::with_acoustic`]).
+    pub sector_plan: Option<CirculantPlan>,
 }
 
 /// The inflated prestate of a rotationally periodic model by Newton's method on the `n = 0`
@@ -137,6 +140,7 @@ pub fn inflate(
             tangent: prestate.tangent.clone(),
             prestate,
             rows: Rows::MasterRowsOfFullModel,
+            sector_plan: None,
         });
     }
     let _stage = crate::progress::stage("prestate (inflation, n = 0 harmonic)");
@@ -170,6 +174,7 @@ pub fn inflate(
             },
             tangent: k0,
             rows: Rows::Sector,
+            sector_plan: None,
         });
     }
     problem.reference = reference;
@@ -191,5 +196,6 @@ pub fn inflate(
         },
         tangent,
         rows: Rows::Sector,
+        sector_plan: problem.plan,
     })
 }
