@@ -438,7 +438,7 @@ pub fn identify_with_part_energies(
         air: 0.0,
     };
     let wheel_part = model.parts.iter().find(|p| p.name == "wheel");
-    if let (Some(rim), Some(wheel), true) = (rim, wheel_part, shares.wheel > 0.5) {
+    if let (Some(rim), Some(wheel), true) = (rim, wheel_part, wheel_dominated(model, rim, part_energy)) {
         let u: Vec<[f64; 3]> = (0..wheel.mesh.nodes.len())
             .map(|n| model.translation(x, wheel.offset + n))
             .collect();
@@ -459,6 +459,40 @@ pub fn identify_with_part_energies(
         a: r.a,
         energy_shares: shares,
     }
+}
+
+/// Whether [`identify_with_part_energies`] names a mode of these part energies by its wheel
+/// motion (the wheel holds most of the energy and has rim stations): it then reads the
+/// translations of the wheel's nodes only, else those of the ring's.
+pub fn wheel_dominated(
+    model: &StructuralModel,
+    rim: Option<&RimStations>,
+    part_energy: &[f64],
+) -> bool {
+    let total: f64 = part_energy.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    let wheel: f64 = model
+        .parts
+        .iter()
+        .zip(part_energy)
+        .filter(|(p, _)| p.name == "wheel")
+        .map(|(_, e)| *e)
+        .sum();
+    rim.is_some() && wheel / total > 0.5
+}
+
+/// The equations of the translations of the nodes of part `name` (constrained ones left
+/// out), node by node: what [`identify_with_part_energies`] reads of a shape.
+pub fn part_translation_equations(model: &StructuralModel, name: &str) -> Vec<usize> {
+    model
+        .parts
+        .iter()
+        .filter(|p| p.name == name)
+        .flat_map(|p| {
+            (0..p.mesh.nodes.len()).flat_map(move |node| {
+                (0..3).filter_map(move |c| model.dofmap.structural(p.offset + node, c))
+            })
+        })
+        .collect()
 }
 
 /// The rim stations of the model's wheel, if it has one.

@@ -35,7 +35,8 @@ use serde::Serialize;
 
 use super::modal::{
     basis_size, identify_with_part_energies, m_orthonormal_extension, part_energies, part_of_node,
-    rim_stations, spmm, spmv, structural_modes_like, symmetric_split, ModeId, StructuralModes,
+    part_translation_equations, rim_stations, spmm, spmv, structural_modes_like, symmetric_split,
+    wheel_dominated, ModeId, StructuralModes,
 };
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
@@ -1029,7 +1030,24 @@ impl TyreSystem {
         let xb = block_combination(&b.basis, &q[..ms]);
         let mxb = spmv(&b.matrices.mass, &xb);
         let part_energy = part_energies(self.structure.parts.len(), &b.part, &xb, &mxb);
-        let x = self.expand_structural(block, &xb);
+        let x = match (b.harmonic, &self.cyclic) {
+            (Some(n), Some(sym)) => {
+                // the shape on the equations the identification reads only (the ring's or the
+                // wheel's translations), each the same sum as in the whole expansion
+                let part = if wheel_dominated(&self.structure, self.rim.as_ref(), &part_energy) {
+                    "wheel"
+                } else {
+                    "ring"
+                };
+                let equations = part_translation_equations(&self.structure, part);
+                let mut x = vec![0.0; self.structure.n()];
+                for (&e, v) in equations.iter().zip(sym.expand_at(n, &xb, &equations)) {
+                    x[e] = v;
+                }
+                x
+            }
+            _ => xb.clone(),
+        };
         let mut id =
             identify_with_part_energies(&self.structure, self.rim.as_ref(), &x, &part_energy);
         if let Some(a) = &b.acoustic {
