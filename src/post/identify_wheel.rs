@@ -108,20 +108,30 @@ impl RimStations {
         for st in &self.stations {
             let nn = st.len() as f64;
             let top = max_order.min(st.len() / 2 - 1);
-            for (n, pw) in power.iter_mut().enumerate().take(top + 1) {
-                let mut re = [0.0; 3];
-                let mut im = [0.0; 3];
-                for &(node, t) in st {
+            // the cylindrical components of each station node's translation (the same for
+            // every order: computed once per node)
+            let cylindrical: Vec<(f64, [f64; 3])> = st
+                .iter()
+                .map(|&(node, t)| {
                     let e = [
                         geometry::radial(t),
                         geometry::circumferential(t),
                         geometry::AXIAL,
                     ];
+                    let v = [0, 1, 2].map(|k| {
+                        u[node][0] * e[k][0] + u[node][1] * e[k][1] + u[node][2] * e[k][2]
+                    });
+                    (t, v)
+                })
+                .collect();
+            for (n, pw) in power.iter_mut().enumerate().take(top + 1) {
+                let mut re = [0.0; 3];
+                let mut im = [0.0; 3];
+                for &(t, v) in &cylindrical {
                     let (c, s) = ((n as f64 * t).cos(), (n as f64 * t).sin());
                     for k in 0..3 {
-                        let v = u[node][0] * e[k][0] + u[node][1] * e[k][1] + u[node][2] * e[k][2];
-                        re[k] += v * c;
-                        im[k] -= v * s;
+                        re[k] += v[k] * c;
+                        im[k] -= v[k] * s;
                     }
                 }
                 let scale = if n == 0 { 1.0 / nn } else { 2.0 / nn };
