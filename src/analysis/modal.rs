@@ -438,7 +438,9 @@ pub fn identify_with_part_energies(
         air: 0.0,
     };
     let wheel_part = model.parts.iter().find(|p| p.name == "wheel");
-    if let (Some(rim), Some(wheel), true) = (rim, wheel_part, wheel_dominated(model, rim, part_energy)) {
+    if let (Some(rim), Some(wheel), true) =
+        (rim, wheel_part, wheel_dominated(model, rim, part_energy))
+    {
         let u: Vec<[f64; 3]> = (0..wheel.mesh.nodes.len())
             .map(|n| model.translation(x, wheel.offset + n))
             .collect();

@@ -814,8 +814,12 @@ impl CyclicOperators {
         let plan = match sector_plan {
             Some(p) if p.fits(&full.mass) => p,
             _ => {
-                own_plan =
-                    sym.circulant_plan(&full.mass, Side::Structural, Side::Structural, Rows::Sector);
+                own_plan = sym.circulant_plan(
+                    &full.mass,
+                    Side::Structural,
+                    Side::Structural,
+                    Rows::Sector,
+                );
                 &own_plan
             }
         };
