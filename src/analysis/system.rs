@@ -35,14 +35,15 @@ use serde::Serialize;
 
 use super::modal::{
     basis_size, identify_with_part_energies, m_orthonormal_extension, part_energies, part_of_node,
-    rim_stations, spmm, spmv, structural_modes_like, symmetric_split, ModeId, StructuralModes,
+    part_translation_equations, rim_stations, spmm, spmv, structural_modes_like, symmetric_split,
+    wheel_dominated, ModeId, StructuralModes,
 };
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
 use crate::model::cavity::CavityModel;
 use crate::model::matrices::{AcousticMatrices, SystemMatrices};
 use crate::model::prestress::{self, Prestate};
-use crate::model::sector::{CyclicOperators, CyclicSymmetry, Side};
+use crate::model::sector::{AcousticBlocks, CyclicOperators, CyclicSymmetry, Side};
 use crate::model::structural::StructuralModel;
 use crate::model::Variant;
 use crate::post::identify::ModeFamily;
@@ -209,13 +210,19 @@ pub struct TyreSystem {
     pub path: SolverPath,
     /// Stage timings.
     pub timing: SystemTiming,
-    /// Structural mass (kept for energies and identification).
-    pub mass: SparseColMat<usize, f64>,
+    /// The whole model's structural mass ([`Self::mass`]), made on first use: the cyclic path
+    /// identifies and weighs its modes with each harmonic's own mass.
+    full_mass: std::sync::OnceLock<SparseColMat<usize, f64>>,
     /// The rim stations of the wheel's mode identification (flexible wheel).
     pub rim: Option<crate::post::identify_wheel::RimStations>,
     /// Whether modes are refined to exact eigenpairs of their block
     /// ([`SystemOptions::refine`]).
     pub refine: bool,
+    /// The config it was built from with the values a rebuild may change cleared
+    /// ([`Self::build_reusing`]).
+    reuse_key: Config,
+    /// The cavity's circulant blocks (cyclic path), kept for a rebuild.
+    acoustic_blocks: Option<AcousticBlocks>,
     /// Each block's exact eigenproblem (u-p system and symbolic LU), built on first use.
     exact_problems: Vec<std::sync::OnceLock<QuadraticEigenproblem>>,
 }
@@ -548,36 +555,89 @@ fn harmonic_threshold(
     Ok((hi, c_hi, analysis))
 }
 
+/// What a rebuild may take over from a previous system ([`TyreSystem::build_reusing`]).
+struct KeptParts {
+    cavity: Option<CavityModel>,
+    cyclic: Option<CyclicSymmetry>,
+    note: Option<String>,
+    rim: Option<crate::post::identify_wheel::RimStations>,
+    acoustic_blocks: Option<AcousticBlocks>,
+}
+
+/// `config` on `choice` with the values [`TyreSystem::build_reusing`] may change between
+/// builds cleared: the sidewall spring stiffnesses and the spin speed. Neither enters the
+/// meshes, the cavity model, the cyclic symmetry or the wheel's rim stations.
+fn reuse_key(config: &Config, choice: SolverChoice) -> Config {
+    let mut key = config.clone();
+    key.sidewall.axial_stiffness = None;
+    key.sidewall.tangential_stiffness = None;
+    key.sidewall.radial_stiffness = None;
+    key.tyre.rotation_speed = 0.0;
+    key.solver = choice;
+    key
+}
+
 impl TyreSystem {
     /// Builds, inflates and reduces the model of `variant` on the solver path of
     /// `options.solver` (or the config's).
     pub fn build(config: &Config, variant: Variant, options: &SystemOptions) -> Result<Self> {
+        Self::build_reusing(config, variant, options, None)
+    }
+
+    /// [`Self::build`], taking over from `previous` what does not change when only the
+    /// sidewall spring stiffnesses (a calibration iterate) or the spin speed (a Campbell
+    /// speed) differ: the cavity model, the cyclic symmetry, the cavity's circulant blocks and
+    /// the wheel's rim stations. The same operations on the same values as [`Self::build`],
+    /// so the results are bit-identical; when `previous` is of another variant, solver path
+    /// or config in any other value, everything is built anew.
+    pub fn build_reusing(
+        config: &Config,
+        variant: Variant,
+        options: &SystemOptions,
+        previous: Option<TyreSystem>,
+    ) -> Result<Self> {
         let t0 = Instant::now();
-        let structure = StructuralModel::build(config, variant)?;
-        let cavity = if variant.has_cavity() {
-            Some(CavityModel::build(config, &structure)?)
-        } else {
-            None
-        };
         let choice = options.solver.unwrap_or(config.solver);
-        let (cyclic, note) = match choice {
-            SolverChoice::ThreeD => (None, None),
-            SolverChoice::Auto | SolverChoice::Cyclic => {
-                let pressure_nodes: &[crate::geometry::Vec3] =
-                    cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
-                match crate::solve::cyclic::detect(
-                    &structure,
-                    pressure_nodes,
-                    &divisions(config, variant),
-                ) {
-                    Ok(sym) => (Some(sym), None),
-                    Err(why) if choice == SolverChoice::Cyclic => {
-                        return Err(Error::Input(format!(
-                            "--solver cyclic: the model is not rotationally periodic ({why}); use --solver 3d"
-                        )))
+        let key = reuse_key(config, choice);
+        let kept = previous
+            .filter(|p| p.variant == variant && p.reuse_key == key)
+            .map(|p| KeptParts {
+                cavity: p.cavity,
+                cyclic: p.cyclic,
+                note: p.path.note,
+                rim: p.rim,
+                acoustic_blocks: p.acoustic_blocks,
+            });
+        let structure = StructuralModel::build(config, variant)?;
+        let (cavity, cyclic, note, kept_rim, kept_acoustic) = match kept {
+            Some(k) => (k.cavity, k.cyclic, k.note, Some(k.rim), k.acoustic_blocks),
+            None => {
+                let cavity = if variant.has_cavity() {
+                    Some(CavityModel::build(config, &structure)?)
+                } else {
+                    None
+                };
+                let (cyclic, note) = match choice {
+                    SolverChoice::ThreeD => (None, None),
+                    SolverChoice::Auto | SolverChoice::Cyclic => {
+                        let pressure_nodes: &[crate::geometry::Vec3] =
+                            cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
+                        match crate::solve::cyclic::detect(
+                            &structure,
+                            pressure_nodes,
+                            &divisions(config, variant),
+                        ) {
+                            Ok(sym) => (Some(sym), None),
+                            Err(why) if choice == SolverChoice::Cyclic => {
+                                return Err(Error::Input(format!(
+                                    "--solver cyclic: the model is not rotationally periodic ({why}); use --solver 3d"
+                                )))
+                            }
+                            Err(why) => (None, Some(format!("not rotationally periodic: {why}"))),
+                        }
                     }
-                    Err(why) => (None, Some(format!("not rotationally periodic: {why}"))),
-                }
+                };
+                (cavity, cyclic, note, None, None)
             }
         };
         let mut timing = SystemTiming {
@@ -596,20 +656,16 @@ impl TyreSystem {
                     config.prestress.nonlinear,
                     config.prestress.load_steps,
                 )?;
+                // the acoustic matrices go in as their circulant blocks (`CyclicOperators`)
                 let matrices = SystemMatrices {
                     tangent: cp.tangent,
                     mass: sector.mass(),
                     damping: sector.damping(),
                     hysteretic: sector.hysteretic_stiffness(),
-                    cavity: cavity.as_ref().map(|c| AcousticMatrices {
-                        stiffness: c.stiffness.clone(),
-                        mass: c.mass.clone(),
-                        coupling: c.coupling.clone(),
-                        loss_factor: c.loss_factor,
-                    }),
+                    cavity: None,
                     gyroscopic: sector.gyroscopic(),
                 };
-                (cp.prestate, Some((matrices, cp.rows)))
+                (cp.prestate, Some((matrices, cp.rows, cp.sector_plan)))
             }
             None => (
                 prestress::inflate(
@@ -622,7 +678,7 @@ impl TyreSystem {
             ),
         };
         timing.prestress_s = t1.elapsed().as_secs_f64();
-        let mass = structure.mass();
+        let full_mass = std::sync::OnceLock::new();
         let n_total = structure.n();
         let count = options.structural_modes;
         if count == 0 || count >= n_total {
@@ -643,9 +699,11 @@ impl TyreSystem {
                 .map(|&eq| part_of_equation(eq))
                 .collect()
         });
+        let mut acoustic_blocks = None;
         let (blocks, path) = match (&cyclic, sector_matrices) {
             (None, _) | (_, None) => {
-                let full = SystemMatrices::of_model(&structure, &prestate, &mass, cavity.as_ref());
+                let mass = full_mass.get_or_init(|| structure.mass());
+                let full = SystemMatrices::of_model(&structure, &prestate, mass, cavity.as_ref());
                 let loads = sparse_loads(n_total, &options.static_corrections);
                 let order = |p: &[f64]| match &cavity {
                     Some(c) => pressure_order(&c.mesh, p, 24),
@@ -679,10 +737,28 @@ impl TyreSystem {
                     },
                 )
             }
-            (Some(sym), Some((sector, rows))) => {
+            (Some(sym), Some((sector, rows, sector_plan))) => {
                 use rayon::prelude::*;
                 let t2 = Instant::now();
-                let ops = CyclicOperators::new(sym, &sector, rows);
+                let acoustic = kept_acoustic.or_else(|| {
+                    cavity.as_ref().map(|c| {
+                        CyclicOperators::acoustic_blocks(
+                            sym,
+                            &c.stiffness,
+                            &c.mass,
+                            &c.coupling,
+                            c.loss_factor,
+                        )
+                    })
+                });
+                let ops = CyclicOperators::with_acoustic(
+                    sym,
+                    &sector,
+                    rows,
+                    sector_plan.as_ref(),
+                    acoustic,
+                );
+                acoustic_blocks = ops.acoustic().cloned();
                 drop(sector);
                 let harmonics: Vec<usize> = sym.harmonics().collect();
                 let matrices: Vec<SystemMatrices> =
@@ -803,12 +879,20 @@ impl TyreSystem {
             blocks,
             path,
             timing,
-            rim: rim_stations(&structure),
-            mass,
+            rim: kept_rim.unwrap_or_else(|| rim_stations(&structure)),
+            full_mass,
+            reuse_key: key,
+            acoustic_blocks,
             structure,
             refine,
             exact_problems: (0..n_blocks).map(|_| std::sync::OnceLock::new()).collect(),
         })
+    }
+
+    /// The whole model's structural mass (shells and the sidewall's lumped mass), assembled
+    /// on first use.
+    pub fn mass(&self) -> &SparseColMat<usize, f64> {
+        self.full_mass.get_or_init(|| self.structure.mass())
     }
 
     /// Number of reduced coordinates over all blocks.
@@ -946,7 +1030,24 @@ impl TyreSystem {
         let xb = block_combination(&b.basis, &q[..ms]);
         let mxb = spmv(&b.matrices.mass, &xb);
         let part_energy = part_energies(self.structure.parts.len(), &b.part, &xb, &mxb);
-        let x = self.expand_structural(block, &xb);
+        let x = match (b.harmonic, &self.cyclic) {
+            (Some(n), Some(sym)) => {
+                // the shape on the equations the identification reads only (the ring's or the
+                // wheel's translations), each the same sum as in the whole expansion
+                let part = if wheel_dominated(&self.structure, self.rim.as_ref(), &part_energy) {
+                    "wheel"
+                } else {
+                    "ring"
+                };
+                let equations = part_translation_equations(&self.structure, part);
+                let mut x = vec![0.0; self.structure.n()];
+                for (&e, v) in equations.iter().zip(sym.expand_at(n, &xb, &equations)) {
+                    x[e] = v;
+                }
+                x
+            }
+            _ => xb.clone(),
+        };
         let mut id =
             identify_with_part_energies(&self.structure, self.rim.as_ref(), &x, &part_energy);
         if let Some(a) = &b.acoustic {
@@ -1560,7 +1661,7 @@ impl TyreSystem {
     pub fn physical_system(&self) -> Result<crate::solve::frf::PhysicalSystem> {
         crate::solve::frf::PhysicalSystem::coupled(
             &self.prestate.full_tangent(&self.structure),
-            &self.mass,
+            self.mass(),
             &self.structure.damping(),
             self.structure.gyroscopic().as_ref(),
             &self.structure.hysteretic_stiffness(),
