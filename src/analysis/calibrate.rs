@@ -243,7 +243,7 @@ pub fn calibrate(config: &Config, params: &CalibrationParams) -> Result<Calibrat
     if config.sidewall.model == crate::config::SidewallModel::Membrane {
         // the update acts on the spring constants, which the membrane sidewall does not use
         return Err(Error::Input(
-            "calibrate updates the spring stiffnesses k_a, k_theta, k_3 (Section 4.1); with sidewall.model = \"membrane\" they are not used and nothing would change. Calibrating the membrane wall (e.g. sidewall.membrane.shear_modulus against torsion) is not implemented yet: set its [sidewall.membrane] values by hand, or calibrate with sidewall.model = \"springs\"".into(),
+            "calibrate updates the spring stiffnesses k_a, k_theta, k_3 (Section 4.1); with sidewall.model = \"membrane\" they are not used and nothing would change. The membrane wall's moduli calibrate with `calibrate_membrane::calibrate_membrane` (or `calibrate_sidewall`, which picks the model's)".into(),
         ));
     }
     let start = std::time::Instant::now();

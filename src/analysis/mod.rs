@@ -2,6 +2,7 @@
 //! variant and returns a serializable report.
 
 pub mod calibrate;
+pub mod calibrate_membrane;
 pub mod campbell;
 pub mod cavity;
 pub mod export;

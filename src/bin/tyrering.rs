@@ -12,7 +12,8 @@ use serde::Serialize;
 
 use tyrering::analysis::rotation_frf::FrfFrame;
 use tyrering::analysis::{
-    calibrate, campbell, cavity, export, frf, mac, modes, sensitivity, study, visual, wheel,
+    calibrate, calibrate_membrane, campbell, cavity, export, frf, mac, modes, sensitivity, study,
+    visual, wheel,
 };
 use tyrering::analytical::report;
 use tyrering::analytical::ring::PretensionModel;
@@ -663,7 +664,7 @@ fn run(cli: Cli) -> Result<()> {
                 return common.emit(&r.to_text(), &r, &r.table());
             }
             if calibrated {
-                let c = calibrate::calibrate(
+                let c = calibrate_membrane::calibrate_sidewall(
                     &config,
                     &calibrate::CalibrationParams {
                         progress: true,
@@ -703,7 +704,7 @@ fn run(cli: Cli) -> Result<()> {
             let mut config = common.load()?;
             config.solver = solver.solver;
             config.exact_modes = solver.exact.0;
-            let r = calibrate::calibrate(
+            let r = calibrate_membrane::calibrate_sidewall(
                 &config,
                 &calibrate::CalibrationParams {
                     variant,
@@ -713,11 +714,7 @@ fn run(cli: Cli) -> Result<()> {
             )?;
             if let Some(p) = &write_config {
                 let c = r.apply_to(&config)?;
-                let text = format!(
-                    "# tyrering calibrate: sidewall stiffness updated on the {} model (Section 4.1)\n{}",
-                    r.variant,
-                    c.to_toml_string()
-                );
+                let text = format!("{}\n{}", r.config_header(), c.to_toml_string());
                 output::write_atomic(p, text.as_bytes())?;
                 eprintln!("wrote the calibrated configuration to {}", p.display());
             }

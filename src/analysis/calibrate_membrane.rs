@@ -1,0 +1,560 @@
+//! FE-based calibration of the membrane sidewall (`sidewall.model = "membrane"`, issue 12
+//! item 3): the wall's three directional moduli are updated so that the damped axial, torsion
+//! and (1,0) frequencies match the measured ones (Table 4), as the springs' k_a, k_theta, k_3
+//! are ([`super::calibrate`], Section 4.1). [`calibrate_sidewall`] is the one entry point the
+//! commands use: it calibrates whichever sidewall model the config selects.
+//!
+//! # Which three parameters, and why
+//!
+//! The paper splits the measured sidewall stiffness into "a structural contribution and a
+//! pressurized membrane contribution" (Section 3.3). The membrane wall has the second built in:
+//! its inflation tension (`T_s`, Eq. 27) and the follower pressure come from the geometry and
+//! the pressure, and are not parameters. The structural part is the wall's lamina
+//! (`[sidewall.membrane]`), and one modulus per direction is calibrated, each against the mode
+//! it governs, as each spring constant is:
+//!
+//! | mode | springs | membrane wall | why |
+//! |---|---|---|---|
+//! | axial | k_a | circumferential (hoop) modulus `E_theta` | the lateral stiffness of an inflated wall is its tension's (the pressurized arc: `K_nn = T cos(theta/2) / c`, [`crate::analytical::sidewall_membrane::PressurizedArc`]). A wall that cannot carry hoop tension (rubber across the cords, `N_theta ~ 0`) bulges beyond its Fig. 8 arc and loses meridional tension towards the belt (`r N_phi` constant); the hoop modulus fixes how much of the toroidal membrane's hoop tension (`p R_s / 2`) the wall carries, and so its lateral stiffness |
+//! | torsion | k_theta | in-plane shear modulus `G` | a rotation of the belt against the rim shears the wall in its plane, as it loads the tangential springs (Eq. 19); the meridional tension adds a string part that the calibration leaves as it is |
+//! | (1,0) | k_3 | meridional (cord) modulus `E_m` | a radial translation of the belt stretches the cords of the wall along its meridian (`K_cc`, the tensile contribution); as in Eq. 21, `(k_3 + k_theta) / 2`, the (1,0) mode also depends on the shear (`G`), which the torsion fixes |
+//!
+//! The bending modulus and the thickness are not calibrated: the bending of a 5 mm rubber
+//! wall is four orders below its tension stiffness (100 times `E_b` moves the axial mode by
+//! 6 %), and the thickness moves all three modes together (and, with the mass fixed, the
+//! density). Measured sensitivities `d ln f / d ln E` at a calibrated point (full model,
+//! cyclic path; rows axial, torsion, (1,0); columns `E_theta`, `G`, `E_m`): `[0.107, 0.000,
+//! 0.072; 0.003, 0.383, 0.020; 0.023, 0.160, 0.046]`. The diagonal pairs above are the
+//! largest entry of each column but the (1,0) row is not diagonally dominant, so unlike the
+//! springs' diagonal secant the update is a Newton step on the full 3 x 3 system.
+//!
+//! # Iteration
+//!
+//! For a fixed mode shape `u` the Rayleigh quotient makes the squared frequency linear in the
+//! moduli: `omega^2 = (u^T K_0 u + sum_j E_j u^T K_j u) / (u^T M u)` (the elastic stiffness of
+//! the orthotropic lamina is linear in its moduli; `K_0` holds the ring, the geometric and the
+//! pressure stiffness; Rayleigh, *The Theory of Sound*, Vol. 1, Sec. 88). The update is
+//! therefore Newton's method on `f_i^2` against `E_j` (scaled by the starting values):
+//!
+//! ```text
+//!   J_ij = d f_i^2 / d (E_j / E_j0),    E <- E + E_0 J^{-1} (f*^2 - f^2),
+//! ```
+//!
+//! with `J` from forward differences at the start (each modulus doubled, three analyses; the
+//! defaults are far from the calibrated values, where no closed form of the sensitivities
+//! holds), again (each modulus x 1.2) wherever a step has not halved the largest error, and
+//! Broyden's rank-one secant update after every step (Broyden 1965, Math. Comp. 19,
+//! 577-593; Dennis & Schnabel, *Numerical Methods for Unconstrained Optimization and
+//! Nonlinear Equations*, 1983, Sec. 8.1) — the 3 x 3 form of the springs' secant
+//! sensitivities. A step changes no modulus by more than a factor [`MAX_STEP_FACTOR`]. A
+//! target that would need a modulus outside [`MODULUS_BOUNDS`] cannot be met by the wall and
+//! is refused as bad input (exit code 2), naming the measured mode and the modulus. The
+//! loss factor stays as configured: the paper updates only the stiffness.
+
+use serde::Serialize;
+
+use super::calibrate::{
+    calibrate, calibration_modes, CalibrationModes, CalibrationParams, CalibrationReport,
+};
+use crate::config::{Config, SidewallModel};
+use crate::error::{Error, Result};
+
+/// Largest factor by which one Newton step may change a modulus (a trust region: the linear
+/// model of `f^2` holds only while the mode shapes and the inflated shape change little).
+pub const MAX_STEP_FACTOR: f64 = 8.0;
+
+/// Factor of the first finite-difference probes (each modulus doubled: the starting moduli may
+/// be far from the calibrated ones, and the frequency change must stand clear of the solver's
+/// accuracy).
+pub const FIRST_PROBE_FACTOR: f64 = 2.0;
+
+/// Factor of the later probes, near the solution (a 20 % change: the frequencies move by
+/// 0.1-5 %, far above the 1e-6 repeatability of the modal solution).
+pub const PROBE_FACTOR: f64 = 1.2;
+
+/// Range of a calibrated modulus (Pa). Below 1 kPa a wall is softer than any solid rubber
+/// (soft gels are about 1-10 kPa); above 210 GPa stiffer than its steel (the stiffest
+/// material of a tyre). A target that needs a modulus outside it is not a wall's.
+pub const MODULUS_BOUNDS: (f64, f64) = (1.0e3, 2.1e11);
+
+/// The three calibrated moduli of the membrane wall (Pa), each paired with its mode (module
+/// docs): hoop ~ axial, shear ~ torsion, meridional ~ (1,0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MembraneWallModuli {
+    /// Circumferential (hoop) membrane modulus `E_theta` (Pa), against the axial mode.
+    pub circumferential_modulus: f64,
+    /// In-plane shear modulus `G` (Pa), against the torsion mode.
+    pub shear_modulus: f64,
+    /// Meridional (cord) membrane modulus `E_m` (Pa), against the (1,0) mode.
+    pub meridional_modulus: f64,
+}
+
+/// The config keys of the three moduli, in the order of [`MembraneWallModuli::as_array`].
+pub const MODULUS_KEYS: [&str; 3] = [
+    "sidewall.membrane.circumferential_modulus",
+    "sidewall.membrane.shear_modulus",
+    "sidewall.membrane.meridional_modulus",
+];
+
+impl MembraneWallModuli {
+    /// The moduli of `config`'s `[sidewall.membrane]`.
+    pub fn of(config: &Config) -> Self {
+        let m = &config.sidewall.membrane;
+        MembraneWallModuli {
+            circumferential_modulus: m.circumferential_modulus,
+            shear_modulus: m.shear_modulus,
+            meridional_modulus: m.meridional_modulus,
+        }
+    }
+
+    fn as_array(&self) -> [f64; 3] {
+        [
+            self.circumferential_modulus,
+            self.shear_modulus,
+            self.meridional_modulus,
+        ]
+    }
+
+    fn from_array(a: [f64; 3]) -> Self {
+        MembraneWallModuli {
+            circumferential_modulus: a[0],
+            shear_modulus: a[1],
+            meridional_modulus: a[2],
+        }
+    }
+
+    /// `config` with these moduli in `[sidewall.membrane]`.
+    pub fn applied_to(&self, config: &Config) -> Config {
+        let mut c = config.clone();
+        c.sidewall.membrane.circumferential_modulus = self.circumferential_modulus;
+        c.sidewall.membrane.shear_modulus = self.shear_modulus;
+        c.sidewall.membrane.meridional_modulus = self.meridional_modulus;
+        c
+    }
+}
+
+/// What an analysis of the iteration was for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MembraneStepKind {
+    /// The starting moduli or a Newton iterate.
+    Iterate,
+    /// A finite-difference probe of the starting Jacobian (one modulus doubled).
+    Probe,
+}
+
+/// One analysis of the membrane calibration.
+#[derive(Debug, Clone, Serialize)]
+pub struct MembraneCalibrationStep {
+    /// Newton iteration (0 = the starting moduli; the probes carry 0).
+    pub iteration: usize,
+    /// Iterate or Jacobian probe.
+    pub kind: MembraneStepKind,
+    /// Moduli analysed.
+    pub moduli: MembraneWallModuli,
+    /// Damped frequencies and damping ratios obtained.
+    pub modes: CalibrationModes,
+    /// Relative errors against the measured frequencies (axial, torsion, (1,0)).
+    pub errors: [f64; 3],
+    /// Seconds for this analysis.
+    pub seconds: f64,
+}
+
+/// The outcome of [`calibrate_membrane`].
+#[derive(Debug, Clone, Serialize)]
+pub struct MembraneCalibrationReport {
+    /// Variant the calibration ran on.
+    pub variant: String,
+    /// Measured damped frequencies (Hz): axial, torsion, (1,0) (Table 4).
+    pub measured_hz: [f64; 3],
+    /// The starting moduli (the config's `[sidewall.membrane]`).
+    pub initial: MembraneWallModuli,
+    /// The calibrated moduli.
+    pub calibrated: MembraneWallModuli,
+    /// Change of each modulus (percent of the initial value): hoop, shear, meridional.
+    pub change_percent: [f64; 3],
+    /// Every analysis (iterates and probes) in order.
+    pub steps: Vec<MembraneCalibrationStep>,
+    /// Newton iterations taken.
+    pub iterations: usize,
+    /// Finite-difference Jacobians probed (3 analyses each).
+    pub jacobian_probes: usize,
+    /// The final secant Jacobian `d ln f_i / d ln E_j` (rows axial, torsion, (1,0); columns
+    /// hoop, shear, meridional) at the calibrated moduli.
+    pub log_sensitivities: [[f64; 3]; 3],
+    /// Whether the tolerance was reached.
+    pub converged: bool,
+    /// Seconds in total.
+    pub seconds: f64,
+}
+
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    // Cramer's rule (3 x 3)
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    let scale = a
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .powi(3);
+    if !(d.abs() > 1e-12 * scale) {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for (j, xj) in x.iter_mut().enumerate() {
+        let mut m = a;
+        for i in 0..3 {
+            m[i][j] = b[i];
+        }
+        *xj = det(m) / d;
+    }
+    Some(x)
+}
+
+/// Updates the membrane wall's hoop, shear and meridional moduli on the FE model so that the
+/// damped axial, torsion and (1,0) frequencies match `config.measured_modes` (module docs).
+/// `params` are the springs' ([`CalibrationParams`]): variant, tolerance, iteration limit,
+/// basis size, progress.
+pub fn calibrate_membrane(
+    config: &Config,
+    params: &CalibrationParams,
+) -> Result<MembraneCalibrationReport> {
+    if config.sidewall.model != SidewallModel::Membrane {
+        return Err(Error::Input(
+            "calibrate_membrane calibrates the membrane wall: set sidewall.model = \"membrane\" (the springs calibrate with `calibrate`)".into(),
+        ));
+    }
+    let start = std::time::Instant::now();
+    let mm = &config.measured_modes;
+    let target = [
+        mm.axial_frequency,
+        mm.torsion_frequency,
+        mm.translation_frequency,
+    ];
+    let target_names = [
+        "measured_modes.axial_frequency",
+        "measured_modes.torsion_frequency",
+        "measured_modes.translation_frequency",
+    ];
+    let initial = MembraneWallModuli::of(config);
+    let scale = initial.as_array();
+    let bar = crate::progress::stage_with_length(
+        "membrane calibration",
+        params.max_iterations as u64 + 4,
+    );
+    let mut steps: Vec<MembraneCalibrationStep> = Vec::new();
+    let mut analyse = |e: [f64; 3], iteration: usize, kind: MembraneStepKind| -> Result<[f64; 3]> {
+        let t0 = std::time::Instant::now();
+        let moduli = MembraneWallModuli::from_array(e);
+        let modes = calibration_modes(
+            &moduli.applied_to(config),
+            params.variant,
+            params.structural_modes,
+        )?;
+        let f = [modes.axial_hz, modes.torsion_hz, modes.translation_hz];
+        let errors = [0, 1, 2].map(|i| f[i] / target[i] - 1.0);
+        bar.inc(1);
+        if params.progress {
+            crate::progress::println(&format!(
+                "calibrate membrane {iteration}{}: E_theta {:.4e} G {:.4e} E_m {:.4e} Pa -> axial {:.3} torsion {:.3} (1,0) {:.3} Hz (max error {:.2e})",
+                if kind == MembraneStepKind::Probe { " (probe)" } else { "" },
+                e[0],
+                e[1],
+                e[2],
+                f[0],
+                f[1],
+                f[2],
+                errors.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+            ));
+        }
+        steps.push(MembraneCalibrationStep {
+            iteration,
+            kind,
+            moduli,
+            modes,
+            errors,
+            seconds: t0.elapsed().as_secs_f64(),
+        });
+        Ok(f)
+    };
+    let converged_at =
+        |f: &[f64; 3]| (0..3).all(|i| (f[i] / target[i] - 1.0).abs() <= params.tolerance);
+
+    let max_error =
+        |f: &[f64; 3]| (0..3).fold(0.0f64, |m, i| m.max((f[i] / target[i] - 1.0).abs()));
+    let mut e = scale;
+    let mut f = analyse(e, 0, MembraneStepKind::Iterate)?;
+    // J_ij = d f_i^2 / d (E_j / E_j0), by forward differences at the start and again where a
+    // Newton step has not halved the error (the secant update then lags the curvature)
+    let mut jac = [[0.0; 3]; 3];
+    let mut converged = converged_at(&f);
+    let mut iterations = 0;
+    let mut probes = 0;
+    let mut reprobe = !converged;
+    while !converged && iterations < params.max_iterations {
+        if reprobe {
+            let factor = if probes == 0 {
+                FIRST_PROBE_FACTOR
+            } else {
+                PROBE_FACTOR
+            };
+            for j in 0..3 {
+                let mut ep = e;
+                ep[j] *= factor;
+                let fp = analyse(ep, iterations, MembraneStepKind::Probe)?;
+                for i in 0..3 {
+                    jac[i][j] = (fp[i] * fp[i] - f[i] * f[i]) / ((ep[j] - e[j]) / scale[j]);
+                }
+            }
+            probes += 1;
+        }
+        let residual = [0, 1, 2].map(|i| target[i] * target[i] - f[i] * f[i]);
+        let dq = solve3(jac, residual).ok_or_else(|| {
+            Error::Solve(format!(
+                "membrane calibration: the sensitivities of the axial, torsion and (1,0) modes to {} are singular ({jac:?}); the three moduli do not control the three modes independently on the {} model",
+                MODULUS_KEYS.join(", "),
+                params.variant.name()
+            ))
+        })?;
+        // the Newton step in the moduli, each limited to a factor MAX_STEP_FACTOR
+        let mut next = e;
+        for j in 0..3 {
+            let proposed = e[j] + scale[j] * dq[j];
+            let lo = e[j] / MAX_STEP_FACTOR;
+            let hi = e[j] * MAX_STEP_FACTOR;
+            next[j] = if proposed.is_finite() {
+                proposed.clamp(lo, hi)
+            } else {
+                hi
+            };
+        }
+        for j in 0..3 {
+            if next[j] < MODULUS_BOUNDS.0 || next[j] > MODULUS_BOUNDS.1 {
+                let errs = [0, 1, 2].map(|i| f[i] / target[i] - 1.0);
+                return Err(Error::Input(format!(
+                    "the membrane wall cannot reach the measured modes: after {iterations} iterations at axial {:.2} / torsion {:.2} / (1,0) {:.2} Hz (measured {:.2} / {:.2} / {:.2} Hz, errors {:+.1} / {:+.1} / {:+.1} %), the next step needs {} = {:.3e} Pa, outside [{:.0e}, {:.1e}] Pa (softer than any rubber or stiffer than steel). Check {} (it pairs with that modulus) and the other measured modes, or calibrate with sidewall.model = \"springs\"",
+                    f[0], f[1], f[2], target[0], target[1], target[2],
+                    100.0 * errs[0], 100.0 * errs[1], 100.0 * errs[2],
+                    MODULUS_KEYS[j], next[j], MODULUS_BOUNDS.0, MODULUS_BOUNDS.1,
+                    target_names[j]
+                )));
+            }
+        }
+        iterations += 1;
+        // where the three modes are not all identified at the new moduli (a mode lost in a
+        // crossing), halve the step in ln E, at most three times
+        let mut attempt = 0;
+        let f_next = loop {
+            match analyse(next, iterations, MembraneStepKind::Iterate) {
+                Ok(v) => break v,
+                Err(err) if attempt < 3 && !err.is_bad_input() => {
+                    attempt += 1;
+                    next = [0, 1, 2].map(|j| (e[j] * next[j]).sqrt());
+                }
+                Err(err) => return Err(err),
+            }
+        };
+        // Broyden's update on the scaled moduli
+        let dqs = [0, 1, 2].map(|j| (next[j] - e[j]) / scale[j]);
+        let norm2: f64 = dqs.iter().map(|v| v * v).sum();
+        if norm2 > 0.0 {
+            for i in 0..3 {
+                let dy = f_next[i] * f_next[i] - f[i] * f[i];
+                let predicted: f64 = (0..3).map(|j| jac[i][j] * dqs[j]).sum();
+                for j in 0..3 {
+                    jac[i][j] += (dy - predicted) * dqs[j] / norm2;
+                }
+            }
+        }
+        reprobe = max_error(&f_next) > 0.5 * max_error(&f);
+        e = next;
+        f = f_next;
+        converged = converged_at(&f);
+    }
+    // d ln f_i / d ln E_j = J_ij (E_j / E_j0) / (2 f_i^2)
+    let log_sensitivities =
+        [0, 1, 2].map(|i| [0, 1, 2].map(|j| jac[i][j] * (e[j] / scale[j]) / (2.0 * f[i] * f[i])));
+    let calibrated = MembraneWallModuli::from_array(e);
+    let change = |a: f64, b: f64| 100.0 * (b / a - 1.0);
+    let (a0, a1) = (initial.as_array(), calibrated.as_array());
+    Ok(MembraneCalibrationReport {
+        variant: params.variant.name().to_string(),
+        measured_hz: target,
+        initial,
+        calibrated,
+        change_percent: [0, 1, 2].map(|j| change(a0[j], a1[j])),
+        steps,
+        iterations,
+        jacobian_probes: probes,
+        log_sensitivities,
+        converged,
+        seconds: start.elapsed().as_secs_f64(),
+    })
+}
+
+impl MembraneCalibrationReport {
+    /// The final iterate (the last analysis that was not a probe).
+    pub fn last(&self) -> &MembraneCalibrationStep {
+        self.steps
+            .iter()
+            .rev()
+            .find(|s| s.kind == MembraneStepKind::Iterate)
+            .expect("a calibration has at least one iterate")
+    }
+
+    /// `config` with the calibrated moduli in `[sidewall.membrane]` (a config that `--config`
+    /// accepts).
+    pub fn apply_to(&self, config: &Config) -> Result<Config> {
+        let c = self.calibrated.applied_to(config);
+        c.validate().map_err(Error::Config)?;
+        Ok(c)
+    }
+
+    /// One row per modulus: initial, calibrated, change; the mode it is paired with, its
+    /// measured and final damped frequency.
+    pub fn table(&self) -> crate::post::table::Table {
+        let mut t = crate::post::table::Table::new([
+            "modulus",
+            "initial_pa",
+            "calibrated_pa",
+            "change_percent",
+            "mode",
+            "measured_hz",
+            "model_hz",
+            "error_percent",
+            "damping_ratio",
+        ]);
+        let last = self.last();
+        let f = [
+            last.modes.axial_hz,
+            last.modes.torsion_hz,
+            last.modes.translation_hz,
+        ];
+        let modes = ["axial", "torsion", "(1,0)"];
+        let (init, cal) = (self.initial.as_array(), self.calibrated.as_array());
+        for i in 0..3 {
+            t.push([
+                MODULUS_KEYS[i]
+                    .trim_start_matches("sidewall.membrane.")
+                    .to_string(),
+                format!("{:.5e}", init[i]),
+                format!("{:.5e}", cal[i]),
+                format!("{:+.2}", self.change_percent[i]),
+                modes[i].to_string(),
+                format!("{:.2}", self.measured_hz[i]),
+                format!("{:.3}", f[i]),
+                format!("{:+.3}", 100.0 * last.errors[i]),
+                format!("{:.4}", last.modes.damping_ratios[i]),
+            ]);
+        }
+        t
+    }
+
+    /// The human summary.
+    pub fn to_text(&self) -> String {
+        let first = &self.steps[0];
+        let s = &self.log_sensitivities;
+        format!(
+            "membrane sidewall calibrated on the {} model (Section 4.1 applied to the wall's moduli) in {} Newton iterations, {} analyses, {:.1} s{}\n\
+             starting moduli gave axial {:.3} / torsion {:.3} / (1,0) {:.3} Hz (measured {:.2} / {:.2} / {:.2} Hz)\n\
+             d ln f / d ln E at the end (rows axial, torsion, (1,0); columns hoop, shear, meridional): [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]\n\n{}",
+            self.variant,
+            self.iterations,
+            self.steps.len(),
+            self.seconds,
+            if self.converged { "" } else { " -- NOT CONVERGED" },
+            first.modes.axial_hz,
+            first.modes.torsion_hz,
+            first.modes.translation_hz,
+            self.measured_hz[0],
+            self.measured_hz[1],
+            self.measured_hz[2],
+            s[0][0], s[0][1], s[0][2], s[1][0], s[1][1], s[1][2], s[2][0], s[2][1], s[2][2],
+            self.table().to_text()
+        )
+    }
+}
+
+/// A calibration of either sidewall model: what [`calibrate_sidewall`] returns.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub enum SidewallCalibration {
+    /// The springs' k_a, k_theta, k_3 ([`calibrate`]).
+    Springs(CalibrationReport),
+    /// The membrane wall's moduli ([`calibrate_membrane`]).
+    Membrane(MembraneCalibrationReport),
+}
+
+/// Calibrates the sidewall model `config` selects against the three measured modes: the
+/// springs ([`calibrate`]) or the membrane wall ([`calibrate_membrane`]).
+pub fn calibrate_sidewall(
+    config: &Config,
+    params: &CalibrationParams,
+) -> Result<SidewallCalibration> {
+    match config.sidewall.model {
+        SidewallModel::Membrane => {
+            calibrate_membrane(config, params).map(SidewallCalibration::Membrane)
+        }
+        _ => calibrate(config, params).map(SidewallCalibration::Springs),
+    }
+}
+
+impl SidewallCalibration {
+    /// The variant it ran on.
+    pub fn variant(&self) -> &str {
+        match self {
+            SidewallCalibration::Springs(r) => &r.variant,
+            SidewallCalibration::Membrane(r) => &r.variant,
+        }
+    }
+
+    /// Whether the tolerance was reached.
+    pub fn converged(&self) -> bool {
+        match self {
+            SidewallCalibration::Springs(r) => r.converged,
+            SidewallCalibration::Membrane(r) => r.converged,
+        }
+    }
+
+    /// `config` with the calibrated values written explicitly.
+    pub fn apply_to(&self, config: &Config) -> Result<Config> {
+        match self {
+            SidewallCalibration::Springs(r) => r.apply_to(config),
+            SidewallCalibration::Membrane(r) => r.apply_to(config),
+        }
+    }
+
+    /// The result table.
+    pub fn table(&self) -> crate::post::table::Table {
+        match self {
+            SidewallCalibration::Springs(r) => r.table(),
+            SidewallCalibration::Membrane(r) => r.table(),
+        }
+    }
+
+    /// The human summary.
+    pub fn to_text(&self) -> String {
+        match self {
+            SidewallCalibration::Springs(r) => r.to_text(),
+            SidewallCalibration::Membrane(r) => r.to_text(),
+        }
+    }
+
+    /// The comment line of a written calibrated config.
+    pub fn config_header(&self) -> String {
+        match self {
+            SidewallCalibration::Springs(r) => format!(
+                "# tyrering calibrate: sidewall stiffness updated on the {} model (Section 4.1)",
+                r.variant
+            ),
+            SidewallCalibration::Membrane(r) => format!(
+                "# tyrering calibrate: membrane wall moduli (hoop, shear, meridional) updated on the {} model (Section 4.1)",
+                r.variant
+            ),
+        }
+    }
+}
