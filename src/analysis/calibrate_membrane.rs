@@ -22,11 +22,24 @@
 //! The bending modulus and the thickness are not calibrated: the bending of a 5 mm rubber
 //! wall is four orders below its tension stiffness (100 times `E_b` moves the axial mode by
 //! 6 %), and the thickness moves all three modes together (and, with the mass fixed, the
-//! density). Measured sensitivities `d ln f / d ln E` at a calibrated point (full model,
-//! cyclic path; rows axial, torsion, (1,0); columns `E_theta`, `G`, `E_m`): `[0.107, 0.000,
-//! 0.072; 0.003, 0.383, 0.020; 0.023, 0.160, 0.046]`. The diagonal pairs above are the
-//! largest entry of each column but the (1,0) row is not diagonally dominant, so unlike the
-//! springs' diagonal secant the update is a Newton step on the full 3 x 3 system.
+//! density). The hoop and the meridional modulus both act on the axial and the (1,0) mode
+//! through the inflated shape, so the pairs above are not diagonally dominant: unlike the
+//! springs' diagonal secant, the update is a Newton step on the full 3 x 3 system (the final
+//! sensitivities are in the report, `log_sensitivities`).
+//!
+//! # Undamped targets
+//!
+//! The springs match the damped frequencies, which their dashpots (Eq. 25, from the measured
+//! damping ratios) keep within 0.2 % of the undamped ones. The wall's hysteretic damping is
+//! taken from its material stiffness on the *reference* geometry
+//! ([`crate::model::StructuralModel::hysteretic_stiffness`]), which is right for the
+//! treadband's 1 % prestrain but not for a wall that rotates and bulges by tens of degrees
+//! under inflation: with the stiff calibrated meridian it gives damping ratios of 15-25 % and
+//! damped frequencies 10-35 % above the undamped ones (measured: 1.9-6.4 %). The membrane is
+//! therefore calibrated on the undamped natural frequencies that the measured damped
+//! frequencies and damping ratios give by Eq. 25, `omega = Omega / sqrt(1 - xi^2)` (as the
+//! paper derives its springs from them, Section 3.3); the report gives the damped modes of
+//! the calibrated model for information.
 //!
 //! # Iteration
 //!
@@ -56,8 +69,10 @@ use serde::Serialize;
 use super::calibrate::{
     calibrate, calibration_modes, CalibrationModes, CalibrationParams, CalibrationReport,
 };
+use super::system::{SystemOptions, TyreSystem};
 use crate::config::{Config, SidewallModel};
 use crate::error::{Error, Result};
+use crate::model::Variant;
 
 /// Largest factor by which one Newton step may change a modulus (a trust region: the linear
 /// model of `f^2` holds only while the mode shapes and the inflated shape change little).
@@ -152,9 +167,9 @@ pub struct MembraneCalibrationStep {
     pub kind: MembraneStepKind,
     /// Moduli analysed.
     pub moduli: MembraneWallModuli,
-    /// Damped frequencies and damping ratios obtained.
-    pub modes: CalibrationModes,
-    /// Relative errors against the measured frequencies (axial, torsion, (1,0)).
+    /// Undamped natural frequencies obtained (Hz): axial, torsion, (1,0).
+    pub frequencies_hz: [f64; 3],
+    /// Relative errors against the undamped targets (axial, torsion, (1,0)).
     pub errors: [f64; 3],
     /// Seconds for this analysis.
     pub seconds: f64,
@@ -167,6 +182,12 @@ pub struct MembraneCalibrationReport {
     pub variant: String,
     /// Measured damped frequencies (Hz): axial, torsion, (1,0) (Table 4).
     pub measured_hz: [f64; 3],
+    /// The undamped natural frequencies matched (Hz): the measured ones with the measured
+    /// damping ratios, `omega = Omega / sqrt(1 - xi^2)` (Eq. 25).
+    pub target_undamped_hz: [f64; 3],
+    /// The damped modes of the calibrated model (complex modes with the wall's loss factor),
+    /// for information; `None` if one of the three is not identified among them.
+    pub damped: Option<CalibrationModes>,
     /// The starting moduli (the config's `[sidewall.membrane]`).
     pub initial: MembraneWallModuli,
     /// The calibrated moduli.
@@ -215,6 +236,41 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     Some(x)
 }
 
+/// The undamped natural frequencies (Hz) of the axial, torsion and (1,0) modes of `config` on
+/// `variant` (the identified modes of [`TyreSystem::undamped_modes`], refined to exact
+/// eigenpairs when the system refines).
+pub fn undamped_calibration_frequencies(
+    config: &Config,
+    variant: Variant,
+    structural_modes: usize,
+) -> Result<[f64; 3]> {
+    let system = TyreSystem::build(
+        config,
+        variant,
+        &SystemOptions {
+            structural_modes,
+            ..Default::default()
+        },
+    )?;
+    let undamped = system.undamped_modes()?;
+    let labels = ["axial", "torsion", "(1,0)"];
+    let mut picked = Vec::with_capacity(3);
+    for label in labels {
+        let m = undamped.iter().find(|m| m.id.label == label).ok_or_else(|| {
+            Error::Solve(format!(
+                "membrane calibration: no `{label}` mode among the {} lowest modes of the {} model; raise the mode count or check [sidewall.membrane]",
+                undamped.len(),
+                variant.name()
+            ))
+        })?;
+        picked.push(m.clone());
+    }
+    if system.refine {
+        system.refine_undamped_modes(&mut picked, &Default::default())?;
+    }
+    Ok([0, 1, 2].map(|i| picked[i].frequency_hz))
+}
+
 /// Updates the membrane wall's hoop, shear and meridional moduli on the FE model so that the
 /// damped axial, torsion and (1,0) frequencies match `config.measured_modes` (module docs).
 /// `params` are the springs' ([`CalibrationParams`]): variant, tolerance, iteration limit,
@@ -230,11 +286,18 @@ pub fn calibrate_membrane(
     }
     let start = std::time::Instant::now();
     let mm = &config.measured_modes;
-    let target = [
+    let measured = [
         mm.axial_frequency,
         mm.torsion_frequency,
         mm.translation_frequency,
     ];
+    let measured_damping = [
+        mm.axial_damping_ratio,
+        mm.torsion_damping_ratio,
+        mm.translation_damping_ratio,
+    ];
+    // Eq. 25: the undamped natural frequency of the measured damped one
+    let target = [0, 1, 2].map(|i| measured[i] / (1.0 - measured_damping[i].powi(2)).sqrt());
     let target_names = [
         "measured_modes.axial_frequency",
         "measured_modes.torsion_frequency",
@@ -250,12 +313,11 @@ pub fn calibrate_membrane(
     let mut analyse = |e: [f64; 3], iteration: usize, kind: MembraneStepKind| -> Result<[f64; 3]> {
         let t0 = std::time::Instant::now();
         let moduli = MembraneWallModuli::from_array(e);
-        let modes = calibration_modes(
+        let f = undamped_calibration_frequencies(
             &moduli.applied_to(config),
             params.variant,
             params.structural_modes,
         )?;
-        let f = [modes.axial_hz, modes.torsion_hz, modes.translation_hz];
         let errors = [0, 1, 2].map(|i| f[i] / target[i] - 1.0);
         bar.inc(1);
         if params.progress {
@@ -275,7 +337,7 @@ pub fn calibrate_membrane(
             iteration,
             kind,
             moduli,
-            modes,
+            frequencies_hz: f,
             errors,
             seconds: t0.elapsed().as_secs_f64(),
         });
@@ -379,11 +441,19 @@ pub fn calibrate_membrane(
     let log_sensitivities =
         [0, 1, 2].map(|i| [0, 1, 2].map(|j| jac[i][j] * (e[j] / scale[j]) / (2.0 * f[i] * f[i])));
     let calibrated = MembraneWallModuli::from_array(e);
+    let damped = calibration_modes(
+        &calibrated.applied_to(config),
+        params.variant,
+        params.structural_modes,
+    )
+    .ok();
     let change = |a: f64, b: f64| 100.0 * (b / a - 1.0);
     let (a0, a1) = (initial.as_array(), calibrated.as_array());
     Ok(MembraneCalibrationReport {
         variant: params.variant.name().to_string(),
-        measured_hz: target,
+        measured_hz: measured,
+        target_undamped_hz: target,
+        damped,
         initial,
         calibrated,
         change_percent: [0, 1, 2].map(|j| change(a0[j], a1[j])),
@@ -415,7 +485,8 @@ impl MembraneCalibrationReport {
     }
 
     /// One row per modulus: initial, calibrated, change; the mode it is paired with, its
-    /// measured and final damped frequency.
+    /// measured damped frequency, the undamped target (Eq. 25) and the model's undamped
+    /// frequency; the model's damped frequency and damping ratio with the wall's loss factor.
     pub fn table(&self) -> crate::post::table::Table {
         let mut t = crate::post::table::Table::new([
             "modulus",
@@ -424,18 +495,21 @@ impl MembraneCalibrationReport {
             "change_percent",
             "mode",
             "measured_hz",
-            "model_hz",
+            "target_undamped_hz",
+            "model_undamped_hz",
             "error_percent",
-            "damping_ratio",
+            "model_damped_hz",
+            "model_damping_ratio",
         ]);
         let last = self.last();
-        let f = [
-            last.modes.axial_hz,
-            last.modes.torsion_hz,
-            last.modes.translation_hz,
-        ];
         let modes = ["axial", "torsion", "(1,0)"];
         let (init, cal) = (self.initial.as_array(), self.calibrated.as_array());
+        let damped = self.damped.map(|d| {
+            (
+                [d.axial_hz, d.torsion_hz, d.translation_hz],
+                d.damping_ratios,
+            )
+        });
         for i in 0..3 {
             t.push([
                 MODULUS_KEYS[i]
@@ -446,9 +520,11 @@ impl MembraneCalibrationReport {
                 format!("{:+.2}", self.change_percent[i]),
                 modes[i].to_string(),
                 format!("{:.2}", self.measured_hz[i]),
-                format!("{:.3}", f[i]),
+                format!("{:.3}", self.target_undamped_hz[i]),
+                format!("{:.3}", last.frequencies_hz[i]),
                 format!("{:+.3}", 100.0 * last.errors[i]),
-                format!("{:.4}", last.modes.damping_ratios[i]),
+                damped.map_or("-".into(), |d| format!("{:.3}", d.0[i])),
+                damped.map_or("-".into(), |d| format!("{:.4}", d.1[i])),
             ]);
         }
         t
@@ -459,20 +535,21 @@ impl MembraneCalibrationReport {
         let first = &self.steps[0];
         let s = &self.log_sensitivities;
         format!(
-            "membrane sidewall calibrated on the {} model (Section 4.1 applied to the wall's moduli) in {} Newton iterations, {} analyses, {:.1} s{}\n\
-             starting moduli gave axial {:.3} / torsion {:.3} / (1,0) {:.3} Hz (measured {:.2} / {:.2} / {:.2} Hz)\n\
+            "membrane sidewall calibrated on the {} model (Section 4.1 applied to the wall's moduli; undamped frequencies, Eq. 25) in {} Newton iterations, {} analyses ({} Jacobian probes), {:.1} s{}\n\
+             starting moduli gave axial {:.3} / torsion {:.3} / (1,0) {:.3} Hz undamped (targets {:.3} / {:.3} / {:.3} Hz)\n\
              d ln f / d ln E at the end (rows axial, torsion, (1,0); columns hoop, shear, meridional): [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]\n\n{}",
             self.variant,
             self.iterations,
             self.steps.len(),
+            self.jacobian_probes,
             self.seconds,
             if self.converged { "" } else { " -- NOT CONVERGED" },
-            first.modes.axial_hz,
-            first.modes.torsion_hz,
-            first.modes.translation_hz,
-            self.measured_hz[0],
-            self.measured_hz[1],
-            self.measured_hz[2],
+            first.frequencies_hz[0],
+            first.frequencies_hz[1],
+            first.frequencies_hz[2],
+            self.target_undamped_hz[0],
+            self.target_undamped_hz[1],
+            self.target_undamped_hz[2],
             s[0][0], s[0][1], s[0][2], s[1][0], s[1][1], s[1][2], s[2][0], s[2][1], s[2][2],
             self.table().to_text()
         )
