@@ -15,17 +15,17 @@
 //!
 //! | mode | springs | membrane wall | why |
 //! |---|---|---|---|
-//! | axial | k_a | circumferential (hoop) modulus `E_theta` | the lateral stiffness of an inflated wall is its tension's (the pressurized arc: `K_nn = T cos(theta/2) / c`, [`crate::analytical::sidewall_membrane::PressurizedArc`]). A wall that cannot carry hoop tension (rubber across the cords, `N_theta ~ 0`) bulges beyond its Fig. 8 arc and loses meridional tension towards the belt (`r N_phi` constant); the hoop modulus fixes how much of the toroidal membrane's hoop tension (`p R_s / 2`) the wall carries, and so its lateral stiffness |
-//! | torsion | k_theta | in-plane shear modulus `G` | a rotation of the belt against the rim shears the wall in its plane, as it loads the tangential springs (Eq. 19); the meridional tension adds a string part that the calibration leaves as it is |
-//! | (1,0) | k_3 | meridional (cord) modulus `E_m` | a radial translation of the belt stretches the cords of the wall along its meridian (`K_cc`, the tensile contribution); as in Eq. 21, `(k_3 + k_theta) / 2`, the (1,0) mode also depends on the shear (`G`), which the torsion fixes |
+//! | axial | k_a | membrane (tensile) stiffness: the meridional modulus `E_m`, the hoop modulus `E_theta` kept in its configured ratio | the lateral stiffness of an inflated wall is its tension's (the pressurized arc: `K_nn = T cos(theta/2) / c`, [`crate::analytical::sidewall_membrane::PressurizedArc`]). A stretchable wall bulges beyond its Fig. 8 arc under inflation (61 to 87 deg with the default `E_m`) and loses tension towards the belt; the stiffer the lamina, the nearer the inflated wall stays to the inextensible circular membrane of ref. [35], whose lateral stiffness `p R_s cos(theta_s/2) / c` = 1.71e5 N/m2 a wall is the paper's `k_a b / 2` = 1.67e5 N/m2 |
+//! | torsion | k_theta | in-plane shear modulus `G` | a rotation of the belt against the rim shears the wall in its plane, as it loads the tangential springs (Eq. 19) |
+//! | (1,0) | k_3 | bending modulus `E_b` | a radial translation of the belt pushes the two ends of each wall's arc together on one side and pulls them apart on the other: the arc's curvature changes, which its flexural rigidity resists, while the lateral swing and the in-plane shear change it little. As in Eq. 21, `(k_3 + k_theta) / 2`, the (1,0) mode also depends on the shear, which the torsion fixes |
 //!
-//! The bending modulus and the thickness are not calibrated: the bending of a 5 mm rubber
-//! wall is four orders below its tension stiffness (100 times `E_b` moves the axial mode by
-//! 6 %), and the thickness moves all three modes together (and, with the mass fixed, the
-//! density). The hoop and the meridional modulus both act on the axial and the (1,0) mode
-//! through the inflated shape, so the pairs above are not diagonally dominant: unlike the
-//! springs' diagonal secant, the update is a Newton step on the full 3 x 3 system (the final
-//! sensitivities are in the report, `log_sensitivities`).
+//! The thickness is not calibrated: it moves all three modes together (and, with the mass
+//! fixed, the density). The meridional and the hoop modulus are not calibrated separately:
+//! both act on the axial and the (1,0) mode through the inflated shape in nearly the same
+//! ratio (a near-singular Jacobian, seen when they were tried as two of the three), and the
+//! hoop modulus may not exceed `E_m / nu^2`. The pairs above are not diagonally dominant
+//! either, so unlike the springs' diagonal secant the update is a Newton step on the full
+//! 3 x 3 system (the final sensitivities are in the report, `log_sensitivities`).
 //!
 //! # Undamped targets
 //!
@@ -92,23 +92,29 @@ pub const PROBE_FACTOR: f64 = 1.2;
 /// material of a tyre). A target that needs a modulus outside it is not a wall's.
 pub const MODULUS_BOUNDS: (f64, f64) = (1.0e3, 2.1e11);
 
-/// The three calibrated moduli of the membrane wall (Pa), each paired with its mode (module
-/// docs): hoop ~ axial, shear ~ torsion, meridional ~ (1,0).
+/// The moduli of the membrane wall (Pa). Three are calibrated, each paired with its mode
+/// (module docs): the membrane (tensile) stiffness, meridional with the hoop modulus in the
+/// configured ratio, ~ axial; the shear modulus ~ torsion; the bending modulus ~ (1,0).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MembraneWallModuli {
-    /// Circumferential (hoop) membrane modulus `E_theta` (Pa), against the axial mode.
+    /// Meridional (cord) membrane modulus `E_m` (Pa), against the axial mode.
+    pub meridional_modulus: f64,
+    /// Circumferential (hoop) membrane modulus `E_theta` (Pa): `E_m` times the configured
+    /// ratio `E_theta / E_m` (the lamina's orthotropy is kept, and with it the positive
+    /// definiteness `nu^2 E_theta / E_m < 1`).
     pub circumferential_modulus: f64,
     /// In-plane shear modulus `G` (Pa), against the torsion mode.
     pub shear_modulus: f64,
-    /// Meridional (cord) membrane modulus `E_m` (Pa), against the (1,0) mode.
-    pub meridional_modulus: f64,
+    /// Bending modulus `E_b` (Pa), against the (1,0) mode.
+    pub bending_modulus: f64,
 }
 
-/// The config keys of the three moduli, in the order of [`MembraneWallModuli::as_array`].
+/// The config keys of the three calibrated moduli, in the order of the iteration (the hoop
+/// modulus follows the meridional one).
 pub const MODULUS_KEYS: [&str; 3] = [
-    "sidewall.membrane.circumferential_modulus",
-    "sidewall.membrane.shear_modulus",
     "sidewall.membrane.meridional_modulus",
+    "sidewall.membrane.shear_modulus",
+    "sidewall.membrane.bending_modulus",
 ];
 
 impl MembraneWallModuli {
@@ -116,34 +122,40 @@ impl MembraneWallModuli {
     pub fn of(config: &Config) -> Self {
         let m = &config.sidewall.membrane;
         MembraneWallModuli {
+            meridional_modulus: m.meridional_modulus,
             circumferential_modulus: m.circumferential_modulus,
             shear_modulus: m.shear_modulus,
-            meridional_modulus: m.meridional_modulus,
+            bending_modulus: m.bending_modulus,
         }
     }
 
+    /// The three calibrated ones: meridional, shear, bending.
     fn as_array(&self) -> [f64; 3] {
         [
-            self.circumferential_modulus,
-            self.shear_modulus,
             self.meridional_modulus,
+            self.shear_modulus,
+            self.bending_modulus,
         ]
     }
 
-    fn from_array(a: [f64; 3]) -> Self {
+    /// These moduli with the calibrated three `a` (meridional, shear, bending), the hoop
+    /// modulus scaled with the meridional one.
+    fn with_calibrated(&self, a: [f64; 3]) -> Self {
         MembraneWallModuli {
-            circumferential_modulus: a[0],
+            meridional_modulus: a[0],
+            circumferential_modulus: self.circumferential_modulus * a[0] / self.meridional_modulus,
             shear_modulus: a[1],
-            meridional_modulus: a[2],
+            bending_modulus: a[2],
         }
     }
 
     /// `config` with these moduli in `[sidewall.membrane]`.
     pub fn applied_to(&self, config: &Config) -> Config {
         let mut c = config.clone();
+        c.sidewall.membrane.meridional_modulus = self.meridional_modulus;
         c.sidewall.membrane.circumferential_modulus = self.circumferential_modulus;
         c.sidewall.membrane.shear_modulus = self.shear_modulus;
-        c.sidewall.membrane.meridional_modulus = self.meridional_modulus;
+        c.sidewall.membrane.bending_modulus = self.bending_modulus;
         c
     }
 }
@@ -192,7 +204,8 @@ pub struct MembraneCalibrationReport {
     pub initial: MembraneWallModuli,
     /// The calibrated moduli.
     pub calibrated: MembraneWallModuli,
-    /// Change of each modulus (percent of the initial value): hoop, shear, meridional.
+    /// Change of each calibrated modulus (percent of the initial value): meridional (and
+    /// hoop), shear, bending.
     pub change_percent: [f64; 3],
     /// Every analysis (iterates and probes) in order.
     pub steps: Vec<MembraneCalibrationStep>,
@@ -201,7 +214,7 @@ pub struct MembraneCalibrationReport {
     /// Finite-difference Jacobians probed (3 analyses each).
     pub jacobian_probes: usize,
     /// The final secant Jacobian `d ln f_i / d ln E_j` (rows axial, torsion, (1,0); columns
-    /// hoop, shear, meridional) at the calibrated moduli.
+    /// membrane (meridional with hoop), shear, bending) at the calibrated moduli.
     pub log_sensitivities: [[f64; 3]; 3],
     /// Whether the tolerance was reached.
     pub converged: bool,
@@ -312,7 +325,7 @@ pub fn calibrate_membrane(
     let mut steps: Vec<MembraneCalibrationStep> = Vec::new();
     let mut analyse = |e: [f64; 3], iteration: usize, kind: MembraneStepKind| -> Result<[f64; 3]> {
         let t0 = std::time::Instant::now();
-        let moduli = MembraneWallModuli::from_array(e);
+        let moduli = initial.with_calibrated(e);
         let f = undamped_calibration_frequencies(
             &moduli.applied_to(config),
             params.variant,
@@ -322,7 +335,7 @@ pub fn calibrate_membrane(
         bar.inc(1);
         if params.progress {
             crate::progress::println(&format!(
-                "calibrate membrane {iteration}{}: E_theta {:.4e} G {:.4e} E_m {:.4e} Pa -> axial {:.3} torsion {:.3} (1,0) {:.3} Hz (max error {:.2e})",
+                "calibrate membrane {iteration}{}: E_m {:.4e} G {:.4e} E_b {:.4e} Pa -> axial {:.3} torsion {:.3} (1,0) {:.3} Hz (max error {:.2e})",
                 if kind == MembraneStepKind::Probe { " (probe)" } else { "" },
                 e[0],
                 e[1],
@@ -440,7 +453,7 @@ pub fn calibrate_membrane(
     // d ln f_i / d ln E_j = J_ij (E_j / E_j0) / (2 f_i^2)
     let log_sensitivities =
         [0, 1, 2].map(|i| [0, 1, 2].map(|j| jac[i][j] * (e[j] / scale[j]) / (2.0 * f[i] * f[i])));
-    let calibrated = MembraneWallModuli::from_array(e);
+    let calibrated = initial.with_calibrated(e);
     let damped = calibration_modes(
         &calibrated.applied_to(config),
         params.variant,
@@ -536,14 +549,17 @@ impl MembraneCalibrationReport {
         let s = &self.log_sensitivities;
         format!(
             "membrane sidewall calibrated on the {} model (Section 4.1 applied to the wall's moduli; undamped frequencies, Eq. 25) in {} Newton iterations, {} analyses ({} Jacobian probes), {:.1} s{}\n\
+             hoop modulus (with the meridional): {:.4e} -> {:.4e} Pa\n\
              starting moduli gave axial {:.3} / torsion {:.3} / (1,0) {:.3} Hz undamped (targets {:.3} / {:.3} / {:.3} Hz)\n\
-             d ln f / d ln E at the end (rows axial, torsion, (1,0); columns hoop, shear, meridional): [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]\n\n{}",
+             d ln f / d ln E at the end (rows axial, torsion, (1,0); columns membrane, shear, bending): [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]\n\n{}",
             self.variant,
             self.iterations,
             self.steps.len(),
             self.jacobian_probes,
             self.seconds,
             if self.converged { "" } else { " -- NOT CONVERGED" },
+            self.initial.circumferential_modulus,
+            self.calibrated.circumferential_modulus,
             first.frequencies_hz[0],
             first.frequencies_hz[1],
             first.frequencies_hz[2],
