@@ -59,9 +59,10 @@
 //! Broyden's rank-one secant update after every step (Broyden 1965, Math. Comp. 19,
 //! 577-593; Dennis & Schnabel, *Numerical Methods for Unconstrained Optimization and
 //! Nonlinear Equations*, 1983, Sec. 8.1) — the 3 x 3 form of the springs' secant
-//! sensitivities. A step changes no modulus by more than a factor [`MAX_STEP_FACTOR`]. A
-//! target that would need a modulus outside [`MODULUS_BOUNDS`] cannot be met by the wall and
-//! is refused as bad input (exit code 2), naming the measured mode and the modulus. The
+//! sensitivities. A step changes no modulus by more than a factor [`MAX_STEP_FACTOR`] and
+//! keeps it within [`MODULUS_BOUNDS`]; a target for which the step asks twice running for a
+//! modulus outside cannot be met by the wall and is refused as bad input (exit code 2),
+//! naming the measured mode and the modulus. The
 //! loss factor stays as configured: the paper updates only the stiffness.
 
 use serde::Serialize;
@@ -87,10 +88,13 @@ pub const FIRST_PROBE_FACTOR: f64 = 2.0;
 /// 0.1-5 %, far above the 1e-6 repeatability of the modal solution).
 pub const PROBE_FACTOR: f64 = 1.2;
 
-/// Range of a calibrated modulus (Pa). Below 1 kPa a wall is softer than any solid rubber
-/// (soft gels are about 1-10 kPa); above 210 GPa stiffer than its steel (the stiffest
-/// material of a tyre). A target that needs a modulus outside it is not a wall's.
-pub const MODULUS_BOUNDS: (f64, f64) = (1.0e3, 2.1e11);
+/// Range of each calibrated modulus (Pa): meridional, shear, bending. Below: a lightly
+/// cross-linked gum rubber, the softest vulcanizate (shear modulus about 0.3-0.4 MPa, Treloar,
+/// *The Physics of Rubber Elasticity*, 3rd ed. 1975, Ch. 4; Young's modulus three times it);
+/// above: steel (210 GPa, shear 81 GPa), the stiffest material of a tyre. The iteration keeps
+/// the moduli inside, and a target for which it asks twice running for a modulus outside
+/// cannot be met by the wall: it is refused as bad input.
+pub const MODULUS_BOUNDS: [(f64, f64); 3] = [(1.0e6, 2.1e11), (0.33e6, 8.1e10), (1.0e6, 2.1e11)];
 
 /// The moduli of the membrane wall (Pa). Three are calibrated, each paired with its mode
 /// (module docs): the membrane (tensile) stiffness, meridional with the hoop modulus in the
@@ -370,6 +374,7 @@ pub fn calibrate_membrane(
     let mut iterations = 0;
     let mut probes = 0;
     let mut reprobe = !converged;
+    let mut at_bound = [0usize; 3];
     while !converged && iterations < params.max_iterations {
         if reprobe {
             let factor = if probes == 0 {
@@ -396,25 +401,28 @@ pub fn calibrate_membrane(
             ))
         })?;
         // the Newton step in the moduli, each limited to a factor MAX_STEP_FACTOR
+        // the Newton step in the moduli, each limited to a factor MAX_STEP_FACTOR and kept
+        // within the range of a wall's moduli
         let mut next = e;
         for j in 0..3 {
             let proposed = e[j] + scale[j] * dq[j];
-            let lo = e[j] / MAX_STEP_FACTOR;
-            let hi = e[j] * MAX_STEP_FACTOR;
-            next[j] = if proposed.is_finite() {
-                proposed.clamp(lo, hi)
+            let lo = (e[j] / MAX_STEP_FACTOR).max(MODULUS_BOUNDS[j].0);
+            let hi = (e[j] * MAX_STEP_FACTOR).min(MODULUS_BOUNDS[j].1);
+            let wanted = if proposed.is_finite() {
+                proposed
             } else {
-                hi
+                f64::INFINITY
             };
-        }
-        for j in 0..3 {
-            if next[j] < MODULUS_BOUNDS.0 || next[j] > MODULUS_BOUNDS.1 {
+            next[j] = wanted.clamp(lo, hi);
+            let beyond = wanted < MODULUS_BOUNDS[j].0 || wanted > MODULUS_BOUNDS[j].1;
+            at_bound[j] = if beyond { at_bound[j] + 1 } else { 0 };
+            if at_bound[j] >= 2 {
                 let errs = [0, 1, 2].map(|i| f[i] / target[i] - 1.0);
                 return Err(Error::Input(format!(
-                    "the membrane wall cannot reach the measured modes: after {iterations} iterations at axial {:.2} / torsion {:.2} / (1,0) {:.2} Hz (measured {:.2} / {:.2} / {:.2} Hz, errors {:+.1} / {:+.1} / {:+.1} %), the next step needs {} = {:.3e} Pa, outside [{:.0e}, {:.1e}] Pa (softer than any rubber or stiffer than steel). Check {} (it pairs with that modulus) and the other measured modes, or calibrate with sidewall.model = \"springs\"",
+                    "the membrane wall cannot reach the measured modes: after {iterations} iterations at axial {:.2} / torsion {:.2} / (1,0) {:.2} Hz undamped (targets {:.2} / {:.2} / {:.2} Hz from measured_modes by Eq. 25, errors {:+.1} / {:+.1} / {:+.1} %), the Newton step asks twice running for {} = {:.3e} Pa, outside [{:.1e}, {:.1e}] Pa (softer than any vulcanized rubber or stiffer than steel). Check measured_modes ({} pairs with that modulus), or calibrate with sidewall.model = \"springs\"",
                     f[0], f[1], f[2], target[0], target[1], target[2],
                     100.0 * errs[0], 100.0 * errs[1], 100.0 * errs[2],
-                    MODULUS_KEYS[j], next[j], MODULUS_BOUNDS.0, MODULUS_BOUNDS.1,
+                    MODULUS_KEYS[j], wanted, MODULUS_BOUNDS[j].0, MODULUS_BOUNDS[j].1,
                     target_names[j]
                 )));
             }
@@ -645,7 +653,7 @@ impl SidewallCalibration {
                 r.variant
             ),
             SidewallCalibration::Membrane(r) => format!(
-                "# tyrering calibrate: membrane wall moduli (hoop, shear, meridional) updated on the {} model (Section 4.1)",
+                "# tyrering calibrate: membrane wall moduli (E_m with E_theta, G, E_b) updated on the {} model (Section 4.1)",
                 r.variant
             ),
         }
