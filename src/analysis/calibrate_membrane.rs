@@ -60,8 +60,8 @@
 //! 577-593; Dennis & Schnabel, *Numerical Methods for Unconstrained Optimization and
 //! Nonlinear Equations*, 1983, Sec. 8.1) — the 3 x 3 form of the springs' secant
 //! sensitivities. A step changes no modulus by more than a factor [`MAX_STEP_FACTOR`] and
-//! keeps it within [`MODULUS_BOUNDS`]; a target for which the step asks twice running for a
-//! modulus outside cannot be met by the wall and is refused as bad input (exit code 2),
+//! keeps it within [`MODULUS_BOUNDS`]; a target for which the step asks three times running
+//! ([`BOUND_PATIENCE`]), or at the iteration limit, for a modulus outside cannot be met by the wall and is refused as bad input (exit code 2),
 //! naming the measured mode and the modulus. The
 //! loss factor stays as configured: the paper updates only the stiffness.
 
@@ -88,12 +88,18 @@ pub const FIRST_PROBE_FACTOR: f64 = 2.0;
 /// 0.1-5 %, far above the 1e-6 repeatability of the modal solution).
 pub const PROBE_FACTOR: f64 = 1.2;
 
+/// Consecutive Newton steps that may ask for a modulus beyond [`MODULUS_BOUNDS`] (the step is
+/// clamped) before the target is refused: far from the solution the first steps of a good
+/// calibration may ask for it once or twice (measured: twice, for the bending modulus, from
+/// the defaults).
+pub const BOUND_PATIENCE: usize = 3;
+
 /// Range of each calibrated modulus (Pa): meridional, shear, bending. Below: a lightly
 /// cross-linked gum rubber, the softest vulcanizate (shear modulus about 0.3-0.4 MPa, Treloar,
 /// *The Physics of Rubber Elasticity*, 3rd ed. 1975, Ch. 4; Young's modulus three times it);
 /// above: steel (210 GPa, shear 81 GPa), the stiffest material of a tyre. The iteration keeps
 /// the moduli inside, and a target for which it asks twice running for a modulus outside
-/// cannot be met by the wall: it is refused as bad input.
+/// cannot be met by the wall: it is refused as bad input ([`BOUND_PATIENCE`]).
 pub const MODULUS_BOUNDS: [(f64, f64); 3] = [(1.0e6, 2.1e11), (0.33e6, 8.1e10), (1.0e6, 2.1e11)];
 
 /// The moduli of the membrane wall (Pa). Three are calibrated, each paired with its mode
@@ -416,13 +422,13 @@ pub fn calibrate_membrane(
             next[j] = wanted.clamp(lo, hi);
             let beyond = wanted < MODULUS_BOUNDS[j].0 || wanted > MODULUS_BOUNDS[j].1;
             at_bound[j] = if beyond { at_bound[j] + 1 } else { 0 };
-            if at_bound[j] >= 2 {
+            if at_bound[j] >= BOUND_PATIENCE {
                 let errs = [0, 1, 2].map(|i| f[i] / target[i] - 1.0);
                 return Err(Error::Input(format!(
-                    "the membrane wall cannot reach the measured modes: after {iterations} iterations at axial {:.2} / torsion {:.2} / (1,0) {:.2} Hz undamped (targets {:.2} / {:.2} / {:.2} Hz from measured_modes by Eq. 25, errors {:+.1} / {:+.1} / {:+.1} %), the Newton step asks twice running for {} = {:.3e} Pa, outside [{:.1e}, {:.1e}] Pa (softer than any vulcanized rubber or stiffer than steel). Check measured_modes ({} pairs with that modulus), or calibrate with sidewall.model = \"springs\"",
+                    "the membrane wall cannot reach the measured modes: after {iterations} iterations at axial {:.2} / torsion {:.2} / (1,0) {:.2} Hz undamped (targets {:.2} / {:.2} / {:.2} Hz from measured_modes by Eq. 25, errors {:+.1} / {:+.1} / {:+.1} %), the Newton step asks {} times running for {} = {:.3e} Pa, outside [{:.1e}, {:.1e}] Pa (softer than any vulcanized rubber or stiffer than steel). Check measured_modes ({} pairs with that modulus), or calibrate with sidewall.model = \"springs\"",
                     f[0], f[1], f[2], target[0], target[1], target[2],
                     100.0 * errs[0], 100.0 * errs[1], 100.0 * errs[2],
-                    MODULUS_KEYS[j], wanted, MODULUS_BOUNDS[j].0, MODULUS_BOUNDS[j].1,
+                    BOUND_PATIENCE, MODULUS_KEYS[j], wanted, MODULUS_BOUNDS[j].0, MODULUS_BOUNDS[j].1,
                     target_names[j]
                 )));
             }
@@ -457,6 +463,20 @@ pub fn calibrate_membrane(
         e = next;
         f = f_next;
         converged = converged_at(&f);
+    }
+    if !converged {
+        if let Some(j) = (0..3).find(|&j| at_bound[j] > 0) {
+            return Err(Error::Input(format!(
+                "the membrane wall cannot reach the measured modes: not converged in {iterations} iterations (errors {:+.2} / {:+.2} / {:+.2} %) with {} held at its bound [{:.1e}, {:.1e}] Pa. Check measured_modes ({} pairs with that modulus), or calibrate with sidewall.model = \"springs\"",
+                100.0 * (f[0] / target[0] - 1.0),
+                100.0 * (f[1] / target[1] - 1.0),
+                100.0 * (f[2] / target[2] - 1.0),
+                MODULUS_KEYS[j],
+                MODULUS_BOUNDS[j].0,
+                MODULUS_BOUNDS[j].1,
+                target_names[j]
+            )));
+        }
     }
     // d ln f_i / d ln E_j = J_ij (E_j / E_j0) / (2 f_i^2)
     let log_sensitivities =

@@ -227,6 +227,34 @@ impl PressurizedArc {
     }
 }
 
+/// Natural frequencies (Hz) of the inflated wall as a tensioned meridional string: the wall
+/// between a still bead and a still belt edge, of length `L` along its meridian, mass `mu` per
+/// unit area and meridional tension `T` (N/m), vibrating normal to itself with `k`
+/// half-waves across the arc:
+///
+/// ```text
+///   f_k = k / (2 L) sqrt(T / mu)
+/// ```
+///
+/// (the taut string, Rayleigh, *The Theory of Sound*, Vol. 1, 2nd ed. 1894, Sec. 123; a
+/// membrane strip with no hoop tension, the radial carcass's `N_theta ~ 0`, has the same
+/// frequencies at every circumferential order `n` as long as its bending `D (n/r)^4` stays
+/// below `T (k pi / L)^2`). With `T = T_s` of Eq. 27 (`p R_s` on the Fig. 8 arc) it is the
+/// closed form the membrane model's wall modes are compared with in docs/sidewall.md. On a
+/// curved arc whose meridian does not stretch, the single half-wave `k = 1` changes the
+/// arc's length and is pushed up by the meridional stiffness (the inextensible arch: its
+/// lowest modes are the antisymmetric ones, Timoshenko, Young & Weaver, *Vibration Problems
+/// in Engineering*, 4th ed. 1974, Sec. 5.13), so a stiff wall's lowest wall modes sit near
+/// `k = 2`.
+pub fn meridional_string_frequency(
+    tension: f64,
+    mass_per_area: f64,
+    meridian_length: f64,
+    half_waves: u32,
+) -> f64 {
+    f64::from(half_waves) / (2.0 * meridian_length) * (tension / mass_per_area).sqrt()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,6 +265,15 @@ mod tests {
         let chord = 2.0 * rs * (0.5 * th).sin();
         assert!((eq27_sidewall_tension(p, chord, th) / (p * rs) - 1.0).abs() < 1e-14);
         assert!((torus_meridional_tension(p, rs, 0.25, 0.25) / (p * rs) - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn string_frequency_of_a_textbook_string() {
+        // a 0.65 m string of 1 g/m under 70 N: 1/(2 x 0.65) sqrt(70 / 1e-3) = 203.52 Hz, and
+        // its overtones are harmonic
+        let f1 = meridional_string_frequency(70.0, 1e-3, 0.65, 1);
+        assert!((f1 - 203.5193).abs() < 1e-3, "{f1}");
+        assert!((meridional_string_frequency(70.0, 1e-3, 0.65, 3) / f1 - 3.0).abs() < 1e-14);
     }
 
     #[test]
