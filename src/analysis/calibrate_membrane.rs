@@ -98,7 +98,7 @@ pub const BOUND_PATIENCE: usize = 3;
 /// cross-linked gum rubber, the softest vulcanizate (shear modulus about 0.3-0.4 MPa, Treloar,
 /// *The Physics of Rubber Elasticity*, 3rd ed. 1975, Ch. 4; Young's modulus three times it);
 /// above: steel (210 GPa, shear 81 GPa), the stiffest material of a tyre. The iteration keeps
-/// the moduli inside, and a target for which it asks twice running for a modulus outside
+/// the moduli inside, and a target for which it asks [`BOUND_PATIENCE`] times running for a modulus outside
 /// cannot be met by the wall: it is refused as bad input ([`BOUND_PATIENCE`]).
 pub const MODULUS_BOUNDS: [(f64, f64); 3] = [(1.0e6, 2.1e11), (0.33e6, 8.1e10), (1.0e6, 2.1e11)];
 
