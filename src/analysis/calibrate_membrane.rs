@@ -32,10 +32,11 @@
 //! The springs match the damped frequencies, which their dashpots (Eq. 25, from the measured
 //! damping ratios) keep within 0.2 % of the undamped ones. The wall's hysteretic damping is
 //! taken from its material stiffness on the *reference* geometry
-//! ([`crate::model::StructuralModel::hysteretic_stiffness`]), which is right for the
+//! ([`crate::model::structural::StructuralModel::hysteretic_stiffness`]), which is right for the
 //! treadband's 1 % prestrain but not for a wall that rotates and bulges by tens of degrees
-//! under inflation: with the stiff calibrated meridian it gives damping ratios of 15-25 % and
-//! damped frequencies 10-35 % above the undamped ones (measured: 1.9-6.4 %). The membrane is
+//! under inflation: near the calibrated moduli (`E_m` = 7e9 Pa) it gives damping ratios of
+//! 15 % ((1,0)) and 25 % (axial) and damped frequencies 8 % and 35 % above the undamped ones
+//! (measured: 4.5 % and 1.9 %); at the calibrated moduli the damped axial mode is not paired. The membrane is
 //! therefore calibrated on the undamped natural frequencies that the measured damped
 //! frequencies and damping ratios give by Eq. 25, `omega = Omega / sqrt(1 - xi^2)` (as the
 //! paper derives its springs from them, Section 3.3); the report gives the damped modes of
