@@ -246,7 +246,7 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
         .flatten()
         .fold(0.0f64, |m, v| m.max(v.abs()))
         .powi(3);
-    if !(d.abs() > 1e-12 * scale) {
+    if d.is_nan() || d.abs() <= 1e-12 * scale {
         return None;
     }
     let mut x = [0.0; 3];
