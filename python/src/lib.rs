@@ -17,7 +17,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple};
 
 use tyrering::analysis::{
-    calibrate, cavity, frf, modes, sensitivity, study, study_frf, visual, wheel,
+    calibrate, calibrate_membrane, cavity, frf, modes, sensitivity, study, study_frf, visual, wheel,
 };
 use tyrering::analytical::report;
 use tyrering::analytical::ring::PretensionModel;
@@ -468,7 +468,10 @@ fn py_modes<'py>(
             let mut config = config;
             let mut calibration = None;
             if calibrated {
-                let c = calibrate::calibrate(&config, &calibrate::CalibrationParams::default())?;
+                let c = calibrate_membrane::calibrate_sidewall(
+                    &config,
+                    &calibrate::CalibrationParams::default(),
+                )?;
                 config = c.apply_to(&config)?;
                 calibration = Some(c);
             }
@@ -573,7 +576,7 @@ fn py_calibrate(
     let config = with_solver_exact(cfg, solver, exact)?;
     let (report, calibrated) = py
         .detach(move || -> tyrering::Result<_> {
-            let r = calibrate::calibrate(
+            let r = calibrate_membrane::calibrate_sidewall(
                 &config,
                 &calibrate::CalibrationParams {
                     variant,
@@ -584,7 +587,7 @@ fn py_calibrate(
             Ok((r, c))
         })
         .map_err(py_err)?;
-    let source = format!("<calibrated on {}>", report.variant);
+    let source = format!("<calibrated on {}>", report.variant());
     Ok((json(&report)?, PyConfig::from_config(&calibrated, &source)?))
 }
 
