@@ -653,26 +653,27 @@ fn run(cli: Cli) -> Result<()> {
             config.solver = solver.solver;
             config.exact_modes = solver.exact.0;
             speed.apply(&mut config)?;
-            if config.tyre.rotation_speed != 0.0 {
-                if view.wanted() {
-                    return Err(Error::Input(
-                        "a spinning tyre's modes are travelling waves and are not written as mode shapes (--vtu, --plot, --uff, --animate); drop those outputs or the speed".into(),
-                    ));
-                }
-                if calibrated {
-                    // the modal test that calibration matches is of the tyre at rest
-                    let mut at_rest = config.clone();
-                    at_rest.tyre.rotation_speed = 0.0;
-                    let c = calibrate::calibrate(
-                        &at_rest,
-                        &calibrate::CalibrationParams {
-                            progress: true,
-                            ..Default::default()
-                        },
-                    )?;
-                    eprintln!("{}", c.to_text());
-                    config = c.apply_to(&config)?;
-                }
+            let spinning = config.tyre.rotation_speed != 0.0;
+            if spinning && view.wanted() {
+                return Err(Error::Input(
+                    "a spinning tyre's modes are travelling waves and are not written as mode shapes (--vtu, --plot, --uff, --animate); drop those outputs or the speed".into(),
+                ));
+            }
+            if calibrated {
+                // the modal test that calibration matches is of the tyre at rest
+                let mut at_rest = config.clone();
+                at_rest.tyre.rotation_speed = 0.0;
+                let c = calibrate_membrane::calibrate_sidewall(
+                    &at_rest,
+                    &calibrate::CalibrationParams {
+                        progress: true,
+                        ..Default::default()
+                    },
+                )?;
+                eprintln!("{}", c.to_text());
+                config = c.apply_to(&config)?;
+            }
+            if spinning {
                 if damped {
                     let r = tyrering::analysis::rotation_damped::damped_rotating_modes_report(
                         &config, variant, count,
@@ -682,17 +683,6 @@ fn run(cli: Cli) -> Result<()> {
                 let r =
                     tyrering::analysis::rotation::rotating_modes_report(&config, variant, count)?;
                 return common.emit(&r.to_text(), &r, &r.table());
-            }
-            if calibrated {
-                let c = calibrate_membrane::calibrate_sidewall(
-                    &config,
-                    &calibrate::CalibrationParams {
-                        progress: true,
-                        ..Default::default()
-                    },
-                )?;
-                eprintln!("{}", c.to_text());
-                config = c.apply_to(&config)?;
             }
             let (r, shapes) =
                 modes::modes_analysis(&config, variant, count, damped, view.wanted())?;
