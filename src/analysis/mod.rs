@@ -14,6 +14,7 @@ pub mod rotation_frf;
 pub mod sensitivity;
 pub mod study;
 pub mod study_frf;
+pub mod study_frf_plot;
 pub mod study_output;
 pub mod system;
 pub mod tracking;

@@ -11,6 +11,7 @@ use clap::{Args, Parser, Subcommand};
 use serde::Serialize;
 
 use tyrering::analysis::rotation_frf::FrfFrame;
+use tyrering::analysis::study_frf_plot;
 use tyrering::analysis::{
     calibrate, campbell, cavity, export, frf, mac, modes, sensitivity, study, visual, wheel,
 };
@@ -468,7 +469,8 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
         /// Picture (FILE.png or FILE.svg): frequency against the parameter (1-D sweep), a
-        /// histogram per mode (Monte Carlo).
+        /// histogram per mode (Monte Carlo); with --frf also FILE-frf.png, the peaks' level
+        /// and frequency against the parameter (a scatter per spec for Monte Carlo).
         #[arg(long, value_name = "FILE")]
         plot: Option<PathBuf>,
         #[command(flatten)]
@@ -880,6 +882,9 @@ fn run(cli: Cli) -> Result<()> {
             if let Some(p) = &plot {
                 output::check_writable(p)?;
                 tyrering::post::plot::ImageFormat::from_path(p)?;
+                if !frf_specs.is_empty() {
+                    output::check_writable(&study_frf_plot::frf_plot_path(p))?;
+                }
             }
             let factors = vary
                 .iter()
@@ -920,8 +925,14 @@ fn run(cli: Cli) -> Result<()> {
                 eprintln!("wrote {}", p.display());
             }
             if let Some(p) = &plot {
-                r.picture()?.save(p)?;
+                let (modes, peaks) = (r.picture()?, r.frf_picture()?);
+                modes.save(p)?;
                 eprintln!("wrote {}", p.display());
+                if let Some(peaks) = peaks {
+                    let q = study_frf_plot::frf_plot_path(p);
+                    peaks.save(&q)?;
+                    eprintln!("wrote {}", q.display());
+                }
             }
             common.emit(&r.to_text(), &r.to_json(), &table)?;
             match r.failed() {

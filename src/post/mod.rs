@@ -11,6 +11,7 @@ pub mod output;
 pub mod plot;
 pub mod plot_campbell;
 pub mod plot_study;
+pub mod plot_study_frf;
 pub mod table;
 pub mod uff;
 pub mod vtu;
