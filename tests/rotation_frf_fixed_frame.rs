@@ -40,6 +40,7 @@ use tyrering::post::identify::ModeFamily;
 use tyrering::solve::frf::{Observation, ResponseKind, SparseVector};
 
 const MESH: [&str; 2] = ["mesh.circumferential_elements=48", "mesh.axial_elements=6"];
+
 /// The wheel and the cavity of the full variant on the ring's 48 sectors.
 const FULL_MESH: [&str; 3] = [
     "wheel.mesh.circumferential_elements=48",
@@ -429,17 +430,34 @@ fn cli_frf_at_a_road_speed_is_the_fixed_frames() {
         .map(|(x, y)| (x - y).abs() / x.abs().max(y.abs()))
         .fold(0.0, f64::max);
     assert!(differ > 0.05, "the two frames agree ({differ:e})");
-    // a direct solve has no fixed frame: refused, exit 2, no output file
-    let direct = dir.join("direct.json");
-    let (code, _, stderr) = run(&["--method", "direct"], &direct);
-    assert_eq!(code, Some(2), "{stderr}");
-    assert!(stderr.contains("--frame rotating"), "{stderr}");
-    assert!(!direct.exists());
-    // the 3-D path neither
-    let (code, _, stderr) = run(&["--solver", "3d"], &direct);
-    assert_eq!(code, Some(2), "{stderr}");
-    assert!(stderr.contains("cyclic"), "{stderr}");
-    assert!(!direct.exists());
+    // the direct solve (each harmonic block's sparse LU at w +- n Omega) and the 3-D path (the
+    // drive split into harmonics by the 3-D mesh's sector map) give the fixed frame too: the
+    // magnitudes agree with the cyclic subspace FRF to the reduced model's error
+    // (tests/rotation_frf_paths.rs compares the complex values of every path and method)
+    // the largest difference relative to the largest magnitude; measured 1.4e-4 (direct, the
+    // subspace's error) and 6.3e-4 (3-D: the 3-D basis's error besides)
+    for (extra, name, tolerance) in [
+        (&["--method", "direct"][..], "direct.json", 1e-3),
+        (&["--solver", "3d"][..], "three_d.json", 3e-3),
+    ] {
+        let path = dir.join(name);
+        let (code, stdout, stderr) = run(extra, &path);
+        assert_eq!(code, Some(0), "{extra:?}: {stderr}");
+        assert!(stdout.contains("fixed frame"), "{extra:?}: {stdout}");
+        let w: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert_eq!(w["frame"], "fixed");
+        let c = mag(&w);
+        let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let worst = a
+            .iter()
+            .zip(&c)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+            / scale;
+        eprintln!("{extra:?}: magnitude vs the cyclic subspace {worst:e}");
+        assert!(worst < tolerance, "{extra:?}: {worst:e}");
+    }
 }
 
 #[test]

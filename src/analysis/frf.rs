@@ -38,7 +38,7 @@ use std::time::Instant;
 use faer::c64;
 use serde::Serialize;
 
-use super::rotation_frf::{fixed_frame_frf, FrfFrame};
+use super::rotation_frf::{fixed_frame_frf_by, periodicity_of, FixedFrameMethod, FrfFrame};
 use super::system::{SystemOptions, TyreSystem};
 use crate::config::Config;
 use crate::error::{Error, Result};
@@ -811,8 +811,20 @@ fn variant_frf(
     let sweep = crate::progress::stage(format!("{}: FRF sweep, {nf} frequencies", variant.name()));
     let fixed_frame = req.frame == FrfFrame::Fixed && system.structure.spin_speed != 0.0;
     let data = match req.method {
-        FrfMethod::Subspace if fixed_frame => {
-            fixed_frame_frf(&system, &inputs, &outputs, &req.frequencies_hz)?
+        _ if fixed_frame => {
+            let periodicity = periodicity_of(config, &system)?;
+            let method = match req.method {
+                FrfMethod::Subspace => FixedFrameMethod::Subspace,
+                FrfMethod::Direct => FixedFrameMethod::Direct,
+            };
+            fixed_frame_frf_by(
+                &system,
+                periodicity.as_ref(),
+                method,
+                &inputs,
+                &outputs,
+                &req.frequencies_hz,
+            )?
         }
         FrfMethod::Subspace => system.frf_subspace(&inputs, &outputs, &req.frequencies_hz)?,
         FrfMethod::Direct => {
@@ -884,17 +896,6 @@ pub fn frf_analysis(config: &Config, req: &FrfRequest) -> Result<FrfReport> {
     }
     if req.frequencies_hz.is_empty() {
         return Err(Error::Input("no frequencies to compute".into()));
-    }
-    if req.method == FrfMethod::Direct
-        && req.frame == FrfFrame::Fixed
-        && config.tyre.rotation_speed != 0.0
-    {
-        return Err(Error::Input(
-            "the fixed-frame FRF of a spinning tyre is a subspace FRF (its harmonics are \
-             solved at shifted frequencies, `docs/rotation.md`): drop --method direct, or \
-             ask for the rotating frame (--frame rotating)"
-                .into(),
-        ));
     }
     if req.structural_modes == 0 {
         return Err(Error::Input(

@@ -58,18 +58,29 @@
 //! halves of every drive and response point (their quarter turns are added when the tyre
 //! spins, [`TyreSystem::build`]).
 //!
-//! The 3-D path has no harmonic blocks: the fixed-frame FRF of a spinning model needs the
-//! cyclic path (a model that is not rotationally periodic has no time-invariant fixed-frame
-//! FRF at all).
+//! The 3-D path has no harmonic blocks, but the same sum applies to its one block once the
+//! drive is split into harmonics by the sector map of the (rotationally periodic) 3-D mesh
+//! ([`periodicity_of`]): `Pi_{+-n} f = E_n (I +- j J) E_n^T f / 2` with the expansion `E_n` of
+//! [`CyclicSymmetry::expand`], each part solved at `w +- n Omega` by the whole model — every
+//! harmonic `n = 0 .. N/2` of the drive, so `N + 1` solves per frequency instead of two per
+//! harmonic block. A model that is not rotationally periodic has no time-invariant
+//! fixed-frame FRF at all and is refused.
+//!
+//! [`FixedFrameMethod::Direct`] solves the same sum with the unreduced matrices (the sparse
+//! LU of `D(w + k Omega)` of each block: the harmonic's real form on the cyclic path, the
+//! whole model on the 3-D path) instead of the reduced model: a force `a + j g` with real `a`,
+//! `g` is answered by `H a + j H g`, two real right-hand sides, and
+//! `H(-|w|) a = conj(H(|w|) a)` below zero.
 
 use faer::c64;
 use serde::Serialize;
 
 use super::system::TyreSystem;
+use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::model::sector::{is_doubled, Side};
+use crate::model::sector::{is_doubled, CyclicSymmetry, Side};
 use crate::solve::frf::{
-    reduced_sweep, FrfData, Observation, ReducedObservation, ResponseKind, SparseVector,
+    direct_frf, reduced_sweep, FrfData, Observation, ReducedObservation, ResponseKind, SparseVector,
 };
 
 /// The frame an FRF's drive and responses are fixed in.
@@ -102,11 +113,142 @@ impl FrfFrame {
     }
 }
 
-/// One travelling part of a block's drive: the spin multiple `k` of the frequency shift
-/// (`w_rot = w + k Omega`) and the reduced forces (one per input).
-struct HarmonicPart {
+/// How the fixed-frame sum is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FixedFrameMethod {
+    /// Each block's reduced damped model ([`TyreSystem::frf_subspace`]'s).
+    #[default]
+    Subspace,
+    /// Each block's unreduced matrices, a sparse LU per shifted frequency
+    /// ([`crate::solve::frf::direct_frf`]'s).
+    Direct,
+}
+
+/// The sector map of the 3-D path's model for [`fixed_frame_frf_by`]: `None` on the cyclic
+/// path (its blocks are the harmonics already) or at rest; an input error naming the reason
+/// and the fix if a spinning 3-D model is not rotationally periodic.
+pub fn periodicity_of(config: &Config, system: &TyreSystem) -> Result<Option<CyclicSymmetry>> {
+    if system.cyclic.is_some() || system.structure.spin_speed == 0.0 {
+        return Ok(None);
+    }
+    let pressure_nodes: &[crate::geometry::Vec3] =
+        system.cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
+    crate::solve::cyclic::detect(
+        &system.structure,
+        pressure_nodes,
+        &super::system::divisions(config, system.variant),
+    )
+    .map(Some)
+    .map_err(|why| {
+        Error::Input(format!(
+            "the fixed-frame FRF of a spinning tyre needs a rotationally periodic model (a \
+             force fixed in space meets a different tyre at every instant otherwise), and this \
+             one is not: {why}; make the parts' circumferential divisions share a divisor, or \
+             ask for the rotating frame (--frame rotating)"
+        ))
+    })
+}
+
+/// One travelling part of the drives on a block: the spin multiple `shift` of the frequency
+/// shift (`w_rot = w + shift Omega`) and per input the block force `real + j imag` over the
+/// block's structural unknowns (`imag` `None`: a real force).
+struct TravellingLoad {
     shift: f64,
-    forces: Vec<Vec<c64>>,
+    real: Vec<Vec<f64>>,
+    imag: Option<Vec<Vec<f64>>>,
+}
+
+/// The travelling parts of harmonic `n` of the inputs, given their harmonic parts
+/// `E_n^T f` (`projected`) and the map of a harmonic vector to block unknowns (`to_block`: the
+/// identity on the cyclic path, `E_n` on the 3-D path): `n = 0` at `w`; the Nyquist harmonic,
+/// a standing cosine, half at each of `w +- n Omega`; else `Pi_{+-n} f = (f +- j J f) / 2`.
+fn harmonic_loads(
+    sym: &CyclicSymmetry,
+    n: usize,
+    projected: &[Vec<f64>],
+    to_block: &dyn Fn(&[f64]) -> Vec<f64>,
+) -> Vec<TravellingLoad> {
+    let scaled = |v: Vec<f64>, s: f64| -> Vec<f64> { v.into_iter().map(|x| s * x).collect() };
+    let k = n as f64;
+    if n == 0 {
+        return vec![TravellingLoad {
+            shift: 0.0,
+            real: projected.iter().map(|h| to_block(h)).collect(),
+            imag: None,
+        }];
+    }
+    if !is_doubled(n, sym.sectors()) {
+        let half: Vec<Vec<f64>> = projected.iter().map(|h| scaled(to_block(h), 0.5)).collect();
+        return [k, -k]
+            .map(|shift| TravellingLoad {
+                shift,
+                real: half.clone(),
+                imag: None,
+            })
+            .into();
+    }
+    let real: Vec<Vec<f64>> = projected.iter().map(|h| scaled(to_block(h), 0.5)).collect();
+    let turned: Vec<Vec<f64>> = projected
+        .iter()
+        .map(|h| scaled(to_block(&sym.quarter_turn(n, Side::Structural, h)), 0.5))
+        .collect();
+    vec![
+        TravellingLoad {
+            shift: k,
+            real: real.clone(),
+            imag: Some(turned.clone()),
+        },
+        TravellingLoad {
+            shift: -k,
+            real,
+            imag: Some(turned.into_iter().map(|g| scaled(g, -1.0)).collect()),
+        },
+    ]
+}
+
+/// The travelling parts of the inputs on block `block` (module docs): per harmonic block its
+/// own harmonic, on the 3-D path every harmonic of `periodicity` (or the inputs as they are,
+/// at rest).
+fn travelling_loads(
+    system: &TyreSystem,
+    block: usize,
+    periodicity: Option<&CyclicSymmetry>,
+    inputs: &[(String, SparseVector)],
+) -> Vec<TravellingLoad> {
+    let ns = system.structure.n();
+    let full: Vec<Vec<f64>> = inputs
+        .iter()
+        .map(|(_, f)| {
+            let mut x = vec![0.0; ns];
+            for &(i, a) in f {
+                if i < ns {
+                    x[i] += a;
+                }
+            }
+            x
+        })
+        .collect();
+    let project = |sym: &CyclicSymmetry, n: usize| -> Vec<Vec<f64>> {
+        full.iter()
+            .map(|f| sym.project(n, Side::Structural, f))
+            .collect()
+    };
+    match (system.blocks[block].harmonic, &system.cyclic, periodicity) {
+        (Some(n), Some(sym), _) => harmonic_loads(sym, n, &project(sym, n), &|h| h.to_vec()),
+        (None, _, Some(sym)) => sym
+            .harmonics()
+            .flat_map(|n| {
+                harmonic_loads(sym, n, &project(sym, n), &|h| {
+                    sym.expand(n, Side::Structural, h, ns)
+                })
+            })
+            .collect(),
+        _ => vec![TravellingLoad {
+            shift: 0.0,
+            real: full,
+            imag: None,
+        }],
+    }
 }
 
 /// `V^T x` over the structural coordinates of a block, zero on the acoustic ones.
@@ -119,162 +261,233 @@ fn reduce_block_vector(system: &TyreSystem, block: usize, x: &[f64]) -> Vec<f64>
     out
 }
 
-/// The travelling parts of the inputs on block `block` (module docs).
-fn harmonic_parts(
-    system: &TyreSystem,
-    block: usize,
-    inputs: &[(String, SparseVector)],
-) -> Vec<HarmonicPart> {
-    let b = &system.blocks[block];
-    let real = |v: Vec<f64>| -> Vec<c64> { v.into_iter().map(|x| c64::new(x, 0.0)).collect() };
-    let (n, sym) = match (b.harmonic, &system.cyclic) {
-        (Some(n), Some(sym)) if n > 0 => (n, sym),
-        _ => {
-            return vec![HarmonicPart {
-                shift: 0.0,
-                forces: inputs
-                    .iter()
-                    .map(|(_, f)| real(system.reduce_force(block, f)))
-                    .collect(),
-            }]
-        }
-    };
-    let k = n as f64;
-    if !is_doubled(n, sym.sectors()) {
-        // the Nyquist harmonic: a standing cosine, half of it at each shift
-        let half: Vec<Vec<c64>> = inputs
-            .iter()
-            .map(|(_, f)| {
-                system
-                    .reduce_force(block, f)
-                    .into_iter()
-                    .map(|x| c64::new(0.5 * x, 0.0))
-                    .collect()
-            })
-            .collect();
-        return vec![
-            HarmonicPart {
-                shift: k,
-                forces: half.clone(),
-            },
-            HarmonicPart {
-                shift: -k,
-                forces: half,
-            },
-        ];
-    }
-    let ns = system.structure.n();
-    let mut plus = Vec::new();
-    let mut minus = Vec::new();
-    for (_, f) in inputs {
-        let mut full = vec![0.0; ns];
-        for &(i, a) in f {
-            if i < ns {
-                full[i] += a;
-            }
-        }
-        let part = sym.project(n, Side::Structural, &full);
-        let turned = sym.quarter_turn(n, Side::Structural, &part);
-        let fr = reduce_block_vector(system, block, &part);
-        let gr = reduce_block_vector(system, block, &turned);
-        // Pi_{+-n} f = (f +- j J f) / 2
-        plus.push(
-            fr.iter()
-                .zip(&gr)
-                .map(|(a, g)| c64::new(0.5 * a, 0.5 * g))
-                .collect(),
-        );
-        minus.push(
-            fr.iter()
-                .zip(&gr)
-                .map(|(a, g)| c64::new(0.5 * a, -0.5 * g))
-                .collect(),
-        );
-    }
-    vec![
-        HarmonicPart {
-            shift: k,
-            forces: plus,
-        },
-        HarmonicPart {
-            shift: -k,
-            forces: minus,
-        },
-    ]
+/// A dense vector's nonzeros.
+fn sparse(x: &[f64]) -> SparseVector {
+    x.iter()
+        .enumerate()
+        .filter(|e| *e.1 != 0.0)
+        .map(|(i, &a)| (i, a))
+        .collect()
 }
 
-/// Fixed-frame subspace FRFs of a force fixed in space (module docs):
-/// `values[output][input][frequency]`, ground-fixed drives and outputs, the kinds' factors
-/// (`j w`, `-w^2`) at the drive's frequency. For a model at rest it is
-/// [`TyreSystem::frf_subspace`] (to round-off).
+/// An observation over the full equations moved to the unknowns of a harmonic block
+/// (structural, then pressure): `E_n^T o` of each of its parts.
+fn block_observation(system: &TyreSystem, block: usize, o: &Observation) -> Observation {
+    let b = &system.blocks[block];
+    if b.harmonic.is_none() {
+        return o.clone();
+    }
+    let structural = b.matrices.tangent.nrows();
+    let part = |v: &SparseVector| -> SparseVector {
+        let (s, p) = system.project_full(block, v);
+        let mut out = sparse(&s);
+        out.extend(sparse(&p).into_iter().map(|(i, a)| (structural + i, a)));
+        out
+    };
+    Observation {
+        name: o.name.clone(),
+        stiffness: part(&o.stiffness),
+        hysteretic: part(&o.hysteretic),
+        viscous: part(&o.viscous),
+        mass: part(&o.mass),
+    }
+}
+
+/// Adds one travelling load's response to `values[output][input][frequency]`: `solve(f_rot,
+/// conjugate)` gives `[frequency][input][output]` receptances at the rotating-frame
+/// frequencies `|f + shift_hz|`, the physical ones below zero through `H(-|w|) x =
+/// conj(H(|w|) conj(x))` when `conjugate`; the kinds' factors are the fixed frame's.
+fn add_shifted(
+    values: &mut [Vec<Vec<c64>>],
+    frequencies_hz: &[f64],
+    shift_hz: f64,
+    kinds: &[ResponseKind],
+    solve: &dyn Fn(&[f64], bool) -> Result<Vec<Vec<Vec<c64>>>>,
+) -> Result<()> {
+    let (mut ahead, mut behind) = (Vec::new(), Vec::new());
+    for (k, f) in frequencies_hz.iter().enumerate() {
+        let f_rot = f + shift_hz;
+        if f_rot >= 0.0 {
+            ahead.push((k, f_rot));
+        } else {
+            behind.push((k, -f_rot));
+        }
+    }
+    for (set, conjugate) in [(ahead, false), (behind, true)] {
+        if set.is_empty() {
+            continue;
+        }
+        let rot_hz: Vec<f64> = set.iter().map(|s| s.1).collect();
+        let per_freq = solve(&rot_hz, conjugate)?;
+        for (&(k, _), per_input) in set.iter().zip(per_freq) {
+            let w = std::f64::consts::TAU * frequencies_hz[k];
+            for (i, per_output) in per_input.into_iter().enumerate() {
+                for (o, v) in per_output.into_iter().enumerate() {
+                    values[o][i][k] += v * kinds[o].factor(w);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Fixed-frame subspace FRFs of a force fixed in space on the cyclic path (module docs):
+/// [`fixed_frame_frf_by`] with [`FixedFrameMethod::Subspace`] and no 3-D sector map. For a
+/// model at rest it is [`TyreSystem::frf_subspace`] (to round-off).
 pub fn fixed_frame_frf(
     system: &TyreSystem,
     inputs: &[(String, SparseVector)],
     outputs: &[(Observation, ResponseKind)],
     frequencies_hz: &[f64],
 ) -> Result<FrfData> {
+    fixed_frame_frf_by(
+        system,
+        None,
+        FixedFrameMethod::Subspace,
+        inputs,
+        outputs,
+        frequencies_hz,
+    )
+}
+
+/// Fixed-frame FRFs of a force fixed in space (module docs):
+/// `values[output][input][frequency]`, ground-fixed drives and outputs, the kinds' factors
+/// (`j w`, `-w^2`) at the drive's frequency, solved by `method`. On the 3-D path of a spinning
+/// model `periodicity` is its sector map ([`periodicity_of`]); without one it is refused.
+pub fn fixed_frame_frf_by(
+    system: &TyreSystem,
+    periodicity: Option<&CyclicSymmetry>,
+    method: FixedFrameMethod,
+    inputs: &[(String, SparseVector)],
+    outputs: &[(Observation, ResponseKind)],
+    frequencies_hz: &[f64],
+) -> Result<FrfData> {
     let spin = system.structure.spin_speed;
-    if system.cyclic.is_none() && spin != 0.0 {
+    if system.cyclic.is_none() && periodicity.is_none() && spin != 0.0 {
         return Err(Error::Input(
             "the fixed-frame FRF of a spinning tyre is computed per circumferential harmonic: \
-             use the cyclic solver path (--solver auto or cyclic; the model must be \
-             rotationally periodic), or ask for the rotating frame (--frame rotating)"
+             on the 3-D path give the model's sector map (`periodicity_of`; the model must be \
+             rotationally periodic), use the cyclic solver path, or ask for the rotating \
+             frame (--frame rotating)"
                 .into(),
         ));
     }
     let tau = std::f64::consts::TAU;
     // every output's rotating-frame part, as a receptance: the kind is applied in the ground
-    // frame below
-    let receptances: Vec<(Observation, ResponseKind)> = outputs
-        .iter()
-        .map(|(o, _)| (o.clone(), ResponseKind::Receptance))
-        .collect();
+    // frame
+    let kinds: Vec<ResponseKind> = outputs.iter().map(|o| o.1).collect();
     let mut values =
         vec![vec![vec![c64::new(0.0, 0.0); frequencies_hz.len()]; inputs.len()]; outputs.len()];
     for (bi, b) in system.blocks.iter().enumerate() {
         if b.size() == 0 {
             continue;
         }
-        let solver = b.reduced.response_solver()?;
-        let obs: Vec<ReducedObservation> = outputs
-            .iter()
-            .map(|(o, _)| ReducedObservation::from_parts(system.reduce_observation(bi, o)))
-            .collect();
-        for part in harmonic_parts(system, bi, inputs) {
-            let shift_hz = part.shift * spin / tau;
-            // rotating-frame frequencies: those >= 0 directly, those < 0 through
-            // H(-|w|) f = conj(H(|w|) conj(f))
-            let (mut ahead, mut behind) = (Vec::new(), Vec::new());
-            for (k, f) in frequencies_hz.iter().enumerate() {
-                let f_rot = f + shift_hz;
-                if f_rot >= 0.0 {
-                    ahead.push((k, f_rot));
-                } else {
-                    behind.push((k, -f_rot));
+        let loads = travelling_loads(system, bi, periodicity, inputs);
+        match method {
+            FixedFrameMethod::Subspace => {
+                let solver = b.reduced.response_solver()?;
+                let obs: Vec<ReducedObservation> = outputs
+                    .iter()
+                    .map(|(o, _)| ReducedObservation::from_parts(system.reduce_observation(bi, o)))
+                    .collect();
+                let receptances: Vec<(Observation, ResponseKind)> = outputs
+                    .iter()
+                    .map(|(o, _)| (o.clone(), ResponseKind::Receptance))
+                    .collect();
+                for load in &loads {
+                    let forces: Vec<Vec<c64>> = (0..inputs.len())
+                        .map(|i| {
+                            let a = reduce_block_vector(system, bi, &load.real[i]);
+                            let g = load
+                                .imag
+                                .as_ref()
+                                .map(|g| reduce_block_vector(system, bi, &g[i]));
+                            (0..a.len())
+                                .map(|r| c64::new(a[r], g.as_ref().map_or(0.0, |g| g[r])))
+                                .collect()
+                        })
+                        .collect();
+                    let solve = |rot_hz: &[f64], conjugate: bool| {
+                        let f: Vec<Vec<c64>> = if conjugate {
+                            forces
+                                .iter()
+                                .map(|f| f.iter().map(|z| z.conj()).collect())
+                                .collect()
+                        } else {
+                            forces.clone()
+                        };
+                        let mut r = reduced_sweep(&solver, &f, &obs, &receptances, rot_hz)?;
+                        if conjugate {
+                            r.iter_mut().flatten().flatten().for_each(|z| *z = z.conj());
+                        }
+                        Ok(r)
+                    };
+                    add_shifted(
+                        &mut values,
+                        frequencies_hz,
+                        load.shift * spin / tau,
+                        &kinds,
+                        &solve,
+                    )?;
                 }
             }
-            for (set, conjugate) in [(ahead, false), (behind, true)] {
-                if set.is_empty() {
-                    continue;
-                }
-                let forces: Vec<Vec<c64>> = if conjugate {
-                    part.forces
-                        .iter()
-                        .map(|f| f.iter().map(|z| z.conj()).collect())
-                        .collect()
-                } else {
-                    part.forces.clone()
+            FixedFrameMethod::Direct => {
+                let sys = match b.harmonic {
+                    Some(_) => system.block_system(bi, true)?,
+                    None => system.physical_system()?,
                 };
-                let rot_hz: Vec<f64> = set.iter().map(|s| s.1).collect();
-                let per_freq = reduced_sweep(&solver, &forces, &obs, &receptances, &rot_hz)?;
-                for (&(k, _), per_input) in set.iter().zip(per_freq) {
-                    let w = tau * frequencies_hz[k];
-                    for (i, per_output) in per_input.into_iter().enumerate() {
-                        for (o, v) in per_output.into_iter().enumerate() {
-                            let v = if conjugate { v.conj() } else { v };
-                            values[o][i][k] += v * outputs[o].1.factor(w);
-                        }
+                let receptances: Vec<(Observation, ResponseKind)> = outputs
+                    .iter()
+                    .map(|(o, _)| (block_observation(system, bi, o), ResponseKind::Receptance))
+                    .collect();
+                for load in &loads {
+                    // the real and the imaginary parts as real right-hand sides
+                    let mut rhs: Vec<(String, SparseVector)> = load
+                        .real
+                        .iter()
+                        .map(|a| (String::new(), sparse(a)))
+                        .collect();
+                    if let Some(imag) = &load.imag {
+                        rhs.extend(imag.iter().map(|g| (String::new(), sparse(g))));
                     }
+                    let n_in = inputs.len();
+                    let complex = load.imag.is_some();
+                    let solve = |rot_hz: &[f64], conjugate: bool| {
+                        let d = direct_frf(&sys, &rhs, &receptances, rot_hz)?;
+                        let at = |o: usize, j: usize, k: usize| {
+                            let z = d.values[o][j][k];
+                            if conjugate {
+                                z.conj()
+                            } else {
+                                z
+                            }
+                        };
+                        Ok((0..rot_hz.len())
+                            .map(|k| {
+                                (0..n_in)
+                                    .map(|i| {
+                                        (0..receptances.len())
+                                            .map(|o| {
+                                                let a = at(o, i, k);
+                                                if complex {
+                                                    a + c64::new(0.0, 1.0) * at(o, n_in + i, k)
+                                                } else {
+                                                    a
+                                                }
+                                            })
+                                            .collect()
+                                    })
+                                    .collect()
+                            })
+                            .collect())
+                    };
+                    add_shifted(
+                        &mut values,
+                        frequencies_hz,
+                        load.shift * spin / tau,
+                        &kinds,
+                        &solve,
+                    )?;
                 }
             }
         }

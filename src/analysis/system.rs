@@ -437,7 +437,7 @@ fn sparse_loads(n: usize, loads: &[SparseVector]) -> Mat<f64> {
 }
 
 /// The circumferential divisions of a variant's parts (ring, wheel, cavity).
-fn divisions(config: &Config, variant: Variant) -> Vec<usize> {
+pub(crate) fn divisions(config: &Config, variant: Variant) -> Vec<usize> {
     let mut d = vec![config.mesh.circumferential_elements];
     if variant.has_wheel() {
         d.push(config.wheel.mesh.circumferential_elements);
@@ -845,7 +845,7 @@ impl TyreSystem {
     }
 
     /// The block part of a full vector over structural then pressure equations.
-    fn project_full(&self, block: usize, v: &SparseVector) -> (Vec<f64>, Vec<f64>) {
+    pub(crate) fn project_full(&self, block: usize, v: &SparseVector) -> (Vec<f64>, Vec<f64>) {
         let ns = self.structure.n();
         let nf = self.cavity.as_ref().map_or(0, |c| c.n());
         let mut s = vec![0.0; ns];
