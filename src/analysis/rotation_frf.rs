@@ -293,6 +293,9 @@ fn block_observation(system: &TyreSystem, block: usize, o: &Observation) -> Obse
     }
 }
 
+/// Receptances `[frequency][input][output]`.
+type Responses = Vec<Vec<Vec<c64>>>;
+
 /// Adds one travelling load's response to `values[output][input][frequency]`: `solve(f_rot,
 /// conjugate)` gives `[frequency][input][output]` receptances at the rotating-frame
 /// frequencies `|f + shift_hz|`, the physical ones below zero through `H(-|w|) x =
@@ -302,7 +305,7 @@ fn add_shifted(
     frequencies_hz: &[f64],
     shift_hz: f64,
     kinds: &[ResponseKind],
-    solve: &dyn Fn(&[f64], bool) -> Result<Vec<Vec<Vec<c64>>>>,
+    solve: &dyn Fn(&[f64], bool) -> Result<Responses>,
 ) -> Result<()> {
     let (mut ahead, mut behind) = (Vec::new(), Vec::new());
     for (k, f) in frequencies_hz.iter().enumerate() {

@@ -192,7 +192,8 @@ fn draw_sweep<DB: DrawingBackend>(
     };
     let all: Vec<(f64, PeakPoint)> = series.iter().flat_map(finite).collect();
     let (xl, xh) = range(all.iter().map(|p| p.0));
-    let panels: [(&DrawingArea<DB, Shift>, &str, fn(&PeakPoint) -> f64); 2] = [
+    type Value = fn(&PeakPoint) -> f64;
+    let panels: [(&DrawingArea<DB, Shift>, &str, Value); 2] = [
         (&upper, "peak level (dB)", |p| p.level_db),
         (&lower, "peak frequency (Hz)", |p| p.frequency_hz),
     ];
