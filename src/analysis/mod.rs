@@ -18,6 +18,7 @@ pub mod sensitivity_exact;
 pub mod sensitivity_matrices;
 pub mod study;
 pub mod study_frf;
+pub mod study_frf_plot;
 pub mod study_output;
 pub mod system;
 pub mod tracking;
