@@ -164,13 +164,8 @@ mod tests {
         let arcs = sidewall_arcs(&p).unwrap();
         for e in &m.elements {
             let x: Vec<_> = e.nodes.iter().map(|&n| m.nodes[n]).collect();
-            let a = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
-            let b = [x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2]];
-            let n = [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ];
+            let a = geometry::sub(x[1], x[0]);
+            let n = geometry::cross(a, geometry::sub(x[3], x[0]));
             // outwards: away from the arc's centre (|y| = W/2 - R_s, r = r_c)
             let c: Vec3 = [0, 1, 2].map(|k| x.iter().map(|p| p[k]).sum::<f64>() / 4.0);
             let side = usize::from(c[1] > 0.0);
@@ -181,14 +176,10 @@ mod tests {
             let centre =
                 geometry::point(arc.centre_radius, theta, sign * (p.half_width - arc.radius));
             let out = [c[0] - centre[0], c[1] - centre[1], c[2] - centre[2]];
-            assert!(
-                n[0] * out[0] + n[1] * out[1] + n[2] * out[2] > 0.0,
-                "inward normal at r = {r}"
-            );
+            assert!(geometry::dot(n, out) > 0.0, "inward normal at r = {r}");
             // A_r circumferential
             let et = geometry::circumferential(theta);
-            let la = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            assert!(((a[0] * et[0] + a[1] * et[1] + a[2] * et[2]) / la).abs() > 0.99);
+            assert!((geometry::dot(a, et) / geometry::norm(a)).abs() > 0.99);
         }
         for (k, x) in m.nodes.iter().enumerate() {
             let side = usize::from(x[1] > 0.0);

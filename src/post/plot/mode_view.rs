@@ -11,6 +11,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::render::{centered, font, rgb, DrawResult};
 use crate::error::{Error, Result};
 use crate::geometry::Vec3;
+pub(super) use crate::geometry::{cross, dot, norm};
 use crate::post::colormap::{shade, Colormap};
 use crate::post::field::{CellShape, ModeShape, PostMesh};
 
@@ -104,22 +105,6 @@ impl<'a> ModeShapeView<'a> {
         }
         0.10 * extent(&self.mesh.points) / umax
     }
-}
-
-pub(super) fn norm(u: Vec3) -> f64 {
-    (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt()
-}
-
-pub(super) fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-pub(super) fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 pub(super) fn extent(points: &[Vec3]) -> f64 {
