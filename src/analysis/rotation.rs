@@ -492,30 +492,62 @@ pub fn rotating_modes_report(
     count: usize,
 ) -> Result<RotatingModesReport> {
     let t0 = std::time::Instant::now();
-    let system = TyreSystem::build(
-        config,
-        variant,
-        &super::system::SystemOptions {
-            structural_modes: count,
-            ..Default::default()
-        },
-    )?;
-    let mut modes = rotating_modes(&system)?;
+    let run = SpinningRun::build(config, variant, count)?;
+    let mut modes = rotating_modes(&run.system)?;
     modes.truncate(count);
-    let radius = config.tyre.effective_rolling_radius();
-    let omega = config.tyre.rotation_speed;
-    let speed = crate::model::rotation::speed_of_spin(omega, radius);
-    let rows = modes.iter().flat_map(|m| frame_rows(m, speed)).collect();
+    let rows = modes
+        .iter()
+        .flat_map(|m| frame_rows(m, run.speed_kmh))
+        .collect();
     Ok(RotatingModesReport {
         variant: variant.name().to_string(),
-        solver: system.path.clone(),
-        rotation_speed_rad_s: omega,
-        speed_kmh: speed,
-        rolling_radius_m: radius,
+        solver: run.system.path.clone(),
+        rotation_speed_rad_s: run.rotation_speed_rad_s,
+        speed_kmh: run.speed_kmh,
+        rolling_radius_m: run.rolling_radius_m,
         modes,
         rows,
         timing_s: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// The system of a spinning config and its speed on the rolling radius (the reports of the
+/// undamped and the damped waves).
+pub(crate) struct SpinningRun {
+    /// The built system (`count` structural modes).
+    pub system: TyreSystem,
+    /// Spin Omega (rad/s).
+    pub rotation_speed_rad_s: f64,
+    /// Road speed (km/h) on the rolling radius.
+    pub speed_kmh: f64,
+    /// Rolling radius (m).
+    pub rolling_radius_m: f64,
+}
+
+impl SpinningRun {
+    /// Builds the system of `config` (spinning at `tyre.rotation_speed`).
+    pub(crate) fn build(
+        config: &crate::config::Config,
+        variant: crate::model::Variant,
+        count: usize,
+    ) -> Result<Self> {
+        let system = TyreSystem::build(
+            config,
+            variant,
+            &super::system::SystemOptions {
+                structural_modes: count,
+                ..Default::default()
+            },
+        )?;
+        let radius = config.tyre.effective_rolling_radius();
+        let omega = config.tyre.rotation_speed;
+        Ok(Self {
+            system,
+            rotation_speed_rad_s: omega,
+            speed_kmh: crate::model::rotation::speed_of_spin(omega, radius),
+            rolling_radius_m: radius,
+        })
+    }
 }
 
 impl RotatingModesReport {

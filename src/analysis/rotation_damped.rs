@@ -21,7 +21,9 @@
 
 use serde::Serialize;
 
-use super::rotation::{classify, frame_rows, ring_equations, Direction, FrameRow, RotatingMode};
+use super::rotation::{
+    classify, frame_rows, ring_equations, Direction, FrameRow, RotatingMode, SpinningRun,
+};
 use super::system::TyreSystem;
 use crate::error::Result;
 
@@ -116,23 +118,13 @@ pub fn damped_rotating_modes_report(
     count: usize,
 ) -> Result<DampedRotatingModesReport> {
     let t0 = std::time::Instant::now();
-    let system = TyreSystem::build(
-        config,
-        variant,
-        &super::system::SystemOptions {
-            structural_modes: count,
-            ..Default::default()
-        },
-    )?;
-    let mut modes = damped_rotating_modes(&system)?;
+    let run = SpinningRun::build(config, variant, count)?;
+    let mut modes = damped_rotating_modes(&run.system)?;
     modes.truncate(count);
-    let radius = config.tyre.effective_rolling_radius();
-    let omega = config.tyre.rotation_speed;
-    let speed = crate::model::rotation::speed_of_spin(omega, radius);
     let rows = modes
         .iter()
         .flat_map(|m| {
-            let [rot, fix] = frame_rows(&m.wave, speed);
+            let [rot, fix] = frame_rows(&m.wave, run.speed_kmh);
             [
                 DampedFrameRow {
                     row: rot,
@@ -147,10 +139,10 @@ pub fn damped_rotating_modes_report(
         .collect();
     Ok(DampedRotatingModesReport {
         variant: variant.name().to_string(),
-        solver: system.path.clone(),
-        rotation_speed_rad_s: omega,
-        speed_kmh: speed,
-        rolling_radius_m: radius,
+        solver: run.system.path.clone(),
+        rotation_speed_rad_s: run.rotation_speed_rad_s,
+        speed_kmh: run.speed_kmh,
+        rolling_radius_m: run.rolling_radius_m,
         modes,
         rows,
         timing_s: t0.elapsed().as_secs_f64(),

@@ -177,6 +177,20 @@ pub fn rotating_shear_deformable_order(
     shear_correction: f64,
     spin: f64,
 ) -> TravellingWaves {
+    let (k, mass, gc) =
+        shear_deformable_rotating_pencil(ring, n, shear_modulus, shear_correction, spin);
+    hermitian_quadratic_roots(&k, &mass, &gc)
+}
+
+/// `K`, the diagonal mass and `G_c` of the spinning shear-deformable ring of order `n` over
+/// the complex amplitudes `(A, B, C) = (A_r, -j B_r, -j C_r)` (module docs).
+fn shear_deformable_rotating_pencil(
+    ring: &RingModel,
+    n: u32,
+    shear_modulus: f64,
+    shear_correction: f64,
+    spin: f64,
+) -> (Vec<Vec<c64>>, [f64; 3], Vec<Vec<c64>>) {
     let kr = ring.shear_deformable_stiffness(n, shear_modulus, shear_correction);
     let d = [c64::new(1.0, 0.0), c64::new(0.0, -1.0), c64::new(0.0, -1.0)];
     let mut k: Vec<Vec<c64>> = (0..3)
@@ -186,7 +200,7 @@ pub fn rotating_shear_deformable_order(
     let mut gc = vec![vec![c64::new(0.0, 0.0); 3]; 3];
     rotation_terms(&mut k, &mut gc, m, spin);
     let mass = [m, m, ring.density * ring.thickness.powi(3) / 12.0];
-    hermitian_quadratic_roots(&k, &mass, &gc)
+    (k, mass, gc)
 }
 
 /// One damped travelling wave: the root `lambda = -sigma + j omega_d` of the ansatz
@@ -340,15 +354,8 @@ pub fn rotating_shear_deformable_order_damped(
     radial_damping: f64,
     tangential_damping: f64,
 ) -> DampedTravellingWaves {
-    let kr = ring.shear_deformable_stiffness(n, shear_modulus, shear_correction);
-    let d = [c64::new(1.0, 0.0), c64::new(0.0, -1.0), c64::new(0.0, -1.0)];
-    let mut k: Vec<Vec<c64>> = (0..3)
-        .map(|i| (0..3).map(|j| d[i] * kr[i][j] * d[j].conj()).collect())
-        .collect();
-    let m = ring.mass_per_area();
-    let mut gc = vec![vec![c64::new(0.0, 0.0); 3]; 3];
-    rotation_terms(&mut k, &mut gc, m, spin);
-    let mass = [m, m, ring.density * ring.thickness.powi(3) / 12.0];
+    let (k, mass, gc) =
+        shear_deformable_rotating_pencil(ring, n, shear_modulus, shear_correction, spin);
     damped_quadratic_roots(&k, &mass, &gc, &[radial_damping, tangential_damping, 0.0])
 }
 
