@@ -288,7 +288,12 @@ impl PartBlocks {
         if let Some(i) = self.built.iter().position(|(w, _)| *w == which) {
             return &self.built[i].1;
         }
-        let mut model = self.model(system).clone();
+        let original = self.model(system);
+        // the pattern and scatter plan are made on first use, from the parts present then:
+        // make them on the whole model, so that the clone keeps its block numbering after
+        // the other parts are dropped below
+        let _ = original.pattern();
+        let mut model = original.clone();
         let part = match which {
             PartMatrix::Mass(part) | PartMatrix::Loss(part) => part,
             PartMatrix::Dashpot(_) => Part::SidewallLumped,
