@@ -381,43 +381,31 @@ pub(super) fn scaled_blocks(
             })
             .collect()
     };
+    // the nominal blocks with `relative` times one part's matrix added to the field `field`
+    let add_part = |part: &[SparseColMat<usize, f64>],
+                    field: fn(&mut SystemMatrices) -> &mut SparseColMat<usize, f64>|
+     -> Result<Vec<SystemMatrices>> {
+        blocks
+            .iter()
+            .zip(part)
+            .map(|(b, p)| {
+                let mut m = b.matrices.clone();
+                let f = field(&mut m);
+                *f = add_scaled(f, p, relative)?;
+                Ok(m)
+            })
+            .collect()
+    };
     let inverse = 1.0 / (1.0 + relative);
     match enters {
-        Enters::Mass(part) => {
-            let pm = parts.get(system, PartMatrix::Mass(part));
-            blocks
-                .iter()
-                .zip(pm)
-                .map(|(b, m_part)| {
-                    let mut m = b.matrices.clone();
-                    m.mass = add_scaled(&b.matrices.mass, m_part, relative)?;
-                    Ok(m)
-                })
-                .collect()
-        }
-        Enters::Loss(part) => {
-            let hm = parts.get(system, PartMatrix::Loss(part));
-            blocks
-                .iter()
-                .zip(hm)
-                .map(|(b, h_part)| {
-                    let mut m = b.matrices.clone();
-                    m.hysteretic = add_scaled(&b.matrices.hysteretic, h_part, relative)?;
-                    Ok(m)
-                })
-                .collect()
-        }
+        Enters::Mass(part) => add_part(parts.get(system, PartMatrix::Mass(part)), |m| &mut m.mass),
+        Enters::Loss(part) => add_part(parts.get(system, PartMatrix::Loss(part)), |m| {
+            &mut m.hysteretic
+        }),
         Enters::Dashpot(direction) => {
-            let cm = parts.get(system, PartMatrix::Dashpot(direction));
-            blocks
-                .iter()
-                .zip(cm)
-                .map(|(b, c_part)| {
-                    let mut m = b.matrices.clone();
-                    m.damping = add_scaled(&b.matrices.damping, c_part, relative)?;
-                    Ok(m)
-                })
-                .collect()
+            add_part(parts.get(system, PartMatrix::Dashpot(direction)), |m| {
+                &mut m.damping
+            })
         }
         Enters::AirBulkModulus => scale_air(&|c| {
             for v in c.mass.val_mut() {
