@@ -252,10 +252,28 @@ pub fn structural_modes_like(
         "structural modes ({} DOFs, block Lanczos)",
         mass.nrows()
     ));
+    let split = symmetric_split(tangent)?;
+    structural_modes_of_split(tangent, &split, mass, request, template, true)
+}
+
+/// [`structural_modes_like`] on the symmetric `split` of `tangent` made beforehand
+/// ([`symmetric_split`]); `check_symmetry: false` when an earlier solver has checked this
+/// mass already (the split's symmetric part is symmetric by construction).
+pub fn structural_modes_of_split(
+    tangent: &SparseColMat<usize, f64>,
+    split: &SymmetricSplit,
+    mass: &SparseColMat<usize, f64>,
+    request: EigenRequest,
+    template: Option<&crate::solve::factor::SymmetricFactorization>,
+    check_symmetry: bool,
+) -> Result<StructuralModes> {
     let n = mass.nrows();
     let kt = tangent;
-    let (ks, a, anti_norm) = symmetric_split(tangent)?;
-    let params = EigenParams::default();
+    let (ks, a, anti_norm) = (&split.0, &split.1, split.2);
+    let params = EigenParams {
+        check_symmetry,
+        ..EigenParams::default()
+    };
     let mut solver = crate::solve::eigen::GeneralizedEigenSolver::new_like(
         ks.as_ref(),
         mass.as_ref(),

@@ -35,8 +35,9 @@ use serde::Serialize;
 
 use super::modal::{
     basis_size, identify_with_part_energies, m_orthonormal_extension, part_energies, part_of_node,
-    part_translation_equations, rim_stations, spmm, spmv, structural_modes_like, symmetric_split,
-    wheel_dominated, ModeId, StructuralModes,
+    part_translation_equations, rim_stations, spmm, spmv, structural_modes_like,
+    structural_modes_of_split, symmetric_split, wheel_dominated, ModeId, StructuralModes,
+    SymmetricSplit,
 };
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
@@ -383,9 +384,21 @@ fn reduce_block(
     order: &dyn Fn(&[f64]) -> usize,
     timing: &mut SystemTiming,
     analysis: Option<&SymmetricFactorization>,
+    split: Option<SymmetricSplit>,
 ) -> Result<BlockReduction> {
     let t2 = Instant::now();
-    let structural = structural_modes_like(&matrices.tangent, &matrices.mass, request, analysis)?;
+    let structural = match split {
+        // checked by the Sturm counts' solver already
+        Some(split) => structural_modes_of_split(
+            &matrices.tangent,
+            &split,
+            &matrices.mass,
+            request,
+            analysis,
+            false,
+        )?,
+        None => structural_modes_like(&matrices.tangent, &matrices.mass, request, analysis)?,
+    };
     timing.structural_modes_s += t2.elapsed().as_secs_f64();
     let t3 = Instant::now();
     let mut acoustic = match &matrices.cavity {
@@ -458,16 +471,14 @@ pub(crate) fn divisions(config: &Config, variant: Variant) -> Vec<usize> {
 /// The per-harmonic Lanczos request of the cyclic path: the eigenvalue below which the whole
 /// model has `target` modes (Sturm counts summed over the harmonics; each harmonic's real form
 /// already counts its double modes twice), and each harmonic's count below it.
-fn harmonic_threshold(
-    harmonics: &[SystemMatrices],
-    target: usize,
-) -> Result<(f64, Vec<usize>, Option<SymmetricFactorization>)> {
+fn harmonic_threshold(harmonics: &[SystemMatrices], target: usize) -> Result<HarmonicThreshold> {
     let _stage = crate::progress::stage("harmonics: Sturm counts");
     use rayon::prelude::*;
-    let symmetric: Vec<SparseColMat<usize, f64>> = harmonics
+    let splits: Vec<SymmetricSplit> = harmonics
         .par_iter()
-        .map(|h| symmetric_split(&h.tangent).map(|s| s.0))
+        .map(|h| symmetric_split(&h.tangent))
         .collect::<Result<_>>()?;
+    let symmetric: Vec<&SparseColMat<usize, f64>> = splits.iter().map(|s| &s.0).collect();
     let params = EigenParams::default();
     // the doubled harmonics (n = 1 .. N/2 - 1) share one pattern: its symbolic analysis is
     // done once, on n = 1 (any other pattern is analysed on its own)
@@ -530,7 +541,8 @@ fn harmonic_threshold(
         }
     }
     for _ in 0..40 {
-        if hi / lo < 1.0 + 1e-3 {
+        // exactly `target` below `hi`: no smaller bracket changes the counts
+        if hi / lo < 1.0 + 1e-3 || c_hi.iter().sum::<usize>() == target {
             break;
         }
         let mid = (lo * hi).sqrt();
@@ -552,7 +564,24 @@ fn harmonic_threshold(
             c_lo = c_mid;
         }
     }
-    Ok((hi, c_hi, analysis))
+    drop(solvers);
+    Ok(HarmonicThreshold {
+        lambda: hi,
+        counts: c_hi,
+        analysis,
+        splits,
+    })
+}
+
+/// What [`harmonic_threshold`] found: the eigenvalue, each harmonic's count below it, the
+/// shared symbolic analysis of the doubled harmonics, and each harmonic's symmetric split
+/// (its mass and stiffness were checked there, so the Lanczos solve need not check them
+/// again).
+struct HarmonicThreshold {
+    lambda: f64,
+    counts: Vec<usize>,
+    analysis: Option<SymmetricFactorization>,
+    splits: Vec<SymmetricSplit>,
 }
 
 /// What a rebuild may take over from a previous system ([`TyreSystem::build_reusing`]).
@@ -717,6 +746,7 @@ impl TyreSystem {
                     &order,
                     &mut timing,
                     None,
+                    None,
                 )?;
                 (
                     vec![SystemBlock {
@@ -763,7 +793,12 @@ impl TyreSystem {
                 let harmonics: Vec<usize> = sym.harmonics().collect();
                 let matrices: Vec<SystemMatrices> =
                     harmonics.par_iter().map(|&n| ops.harmonic(n)).collect();
-                let (lambda, counts, analysis) = harmonic_threshold(&matrices, n_basis)?;
+                let HarmonicThreshold {
+                    lambda,
+                    counts,
+                    analysis,
+                    splits,
+                } = harmonic_threshold(&matrices, n_basis)?;
                 // the static corrections as full vectors, projected on each harmonic below
                 let full_loads: Vec<(Vec<f64>, Vec<usize>)> = options
                     .static_corrections
@@ -786,8 +821,9 @@ impl TyreSystem {
                 let results: Vec<Result<Option<(SystemBlock, SystemTiming)>>> = harmonics
                     .par_iter()
                     .zip(matrices)
+                    .zip(splits)
                     .enumerate()
-                    .map(|(idx, (&n, m))| {
+                    .map(|(idx, ((&n, m), split))| {
                         if counts[idx] == 0 && !with_loads {
                             return Ok(None);
                         }
@@ -823,6 +859,7 @@ impl TyreSystem {
                             &|_| n,
                             &mut t,
                             analysis.as_ref(),
+                            Some(split),
                         )?;
                         Ok(Some((
                             SystemBlock {

@@ -200,7 +200,8 @@ fn add_product(y: &mut [c64], a: &SparseColMat<usize, f64>, x: &[c64], scale: c6
 fn add_magnitude(y: &mut [f64], a: &SparseColMat<usize, f64>, x: &[c64], scale: f64) {
     let ar = a.as_ref();
     for (j, xj) in x.iter().enumerate().take(a.ncols()) {
-        let v = scale * xj.norm();
+        // |x_j| without `hypot`'s overflow guard: the entries are far from f64's range
+        let v = scale * xj.norm_sqr().sqrt();
         for (&i, &aij) in ar.row_idx_of_col_raw(j).iter().zip(ar.val_of_col(j)) {
             y[i] += v * aij.abs();
         }
@@ -850,8 +851,11 @@ impl QuadraticEigenproblem {
         let mut x = x0.to_vec();
         let (mut s, mut r) = self.step_values(&x, &self.products(&x), s0);
         let mut own: Option<BlockLu> = None;
+        // `r` is `T(s) x` at the start's own `s`: its backward error from the magnitudes of `x`
         let mut magnitudes = self.magnitudes(&x);
-        let mut error = self.backward_error(s, &x);
+        let mut error = self.grouped_ratio(&r, &magnitudes, s);
+        // whether `error` is the exact backward error of the current `(s, x)`
+        let mut exact_error = true;
         let mut history = vec![error[0].max(error[1])];
         let mut iterations = 0;
         let mut stalled = false;
@@ -880,9 +884,11 @@ impl QuadraticEigenproblem {
             // the denominators of the start vector (x changes little after the first step:
             // w^H x = 1), the exact backward error once this estimate says converged
             error = self.grouped_ratio(&r, &magnitudes, s);
+            exact_error = false;
             if converged(&error) {
-                error = self.backward_error(s, &x);
                 magnitudes = self.magnitudes(&x);
+                error = self.grouped_ratio(&r, &magnitudes, s);
+                exact_error = true;
             }
             let worst = error[0].max(error[1]);
             // a row group that carries almost nothing (the pressure rows of a mode without
@@ -895,7 +901,11 @@ impl QuadraticEigenproblem {
             }
             history.push(worst);
         }
-        let error = self.backward_error(s, &x);
+        let error = if exact_error {
+            error
+        } else {
+            self.grouped_ratio(&r, &self.magnitudes(&x), s)
+        };
         Ok(ExactPair {
             eigenvalue: s,
             vector: x,

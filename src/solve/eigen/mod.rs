@@ -185,6 +185,11 @@ pub struct EigenParams {
     pub max_shifts: usize,
     /// Relative tolerance of the symmetry check of `K` and `M`. Default `1e-10`.
     pub symmetry_tolerance: f64,
+    /// Check `K` and `M` for symmetry (default `true`). `false` only for a pencil whose
+    /// symmetry is already known: one checked by an earlier solver, or a symmetric part
+    /// `(A + A^T) / 2`, which is symmetric to the bit because floating-point addition
+    /// commutes. The square, finite and semi-definite checks stay.
+    pub check_symmetry: bool,
     /// Seed of the random start blocks.
     pub seed: u64,
     /// Parallelism of the dense kernels and sparse products.
@@ -204,6 +209,7 @@ impl Default for EigenParams {
             shift: None,
             max_shifts: 40,
             symmetry_tolerance: 1e-10,
+            check_symmetry: true,
             seed: 0x5eed_1234_abcd_0001,
             par: Par::rayon(0),
             factor: FactorParams::default(),
@@ -502,7 +508,7 @@ fn frobenius(a: SparseColMatRef<'_, usize, f64>) -> f64 {
 fn check_matrix(
     a: SparseColMatRef<'_, usize, f64>,
     which: &'static str,
-    tol: f64,
+    tol: Option<f64>,
 ) -> Result<(), EigenError> {
     if a.nrows() != a.ncols() {
         return Err(EigenError::NotSquare {
@@ -524,7 +530,7 @@ fn check_matrix(
             return Err(EigenError::NonFinite { which, col: j });
         }
     }
-    if let Some((row, col, value, transposed)) = find_asymmetry(a, tol) {
+    if let Some((row, col, value, transposed)) = tol.and_then(|tol| find_asymmetry(a, tol)) {
         return Err(EigenError::NotSymmetric {
             which,
             row,
@@ -684,8 +690,9 @@ impl<'a> GeneralizedEigenSolver<'a> {
                 return Err(EigenError::InvalidRequest(format!("shift = {s}")));
             }
         }
-        check_matrix(k, "K", params.symmetry_tolerance)?;
-        check_matrix(m, "M", params.symmetry_tolerance)?;
+        let tol = params.check_symmetry.then_some(params.symmetry_tolerance);
+        check_matrix(k, "K", tol)?;
+        check_matrix(m, "M", tol)?;
         if k.nrows() != m.nrows() {
             return Err(EigenError::DimensionMismatch {
                 k: k.nrows(),
