@@ -293,7 +293,7 @@ pub fn structural_modes_of_split(
         let f = solver.factorization();
         f.refactor_shifted(ks.as_ref(), mass.as_ref(), sigma)
             .map_err(|e| Error::Solve(format!("enrichment factorization: {e}")))?;
-        let mut y1 = spmm(&a, &phi);
+        let mut y1 = spmm(a, &phi);
         f.solve_in_place(y1.as_mut())
             .map_err(|e| Error::Solve(format!("enrichment solve: {e}")))?;
         let mut y2 = spmm(mass, &y1);
