@@ -687,6 +687,7 @@ fn py_sweep(
         min_mac,
         frf,
         exact,
+        ..Default::default()
     };
     spec.check().map_err(py_err)?;
     let base = cfg.config.clone();

@@ -32,7 +32,7 @@ use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use super::study_frf::{self, FrfPeak, FrfPeakSpec};
-use super::system::{SolverPath, SystemOptions, TyreSystem};
+use super::system::{ReusableParts, SolverPath, SystemOptions, TyreSystem};
 use super::tracking::{self, ModeSet};
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
@@ -192,6 +192,12 @@ pub struct StudySpec {
     /// `Some(true)` on both paths, `Some(false)` the reduced model's values. Applied to the
     /// nominal design and every run ([`Config::exact_modes`]).
     pub exact: Option<bool>,
+    /// Each run takes over from the nominal design or the worker's previous run the parts
+    /// that do not depend on the values that differ
+    /// ([`TyreSystem::build_with_parts`]; bit-identical results). `false`: every run built
+    /// from scratch (the old path, for comparisons). Not written to the output.
+    #[serde(skip_serializing)]
+    pub reuse_parts: bool,
 }
 
 impl Default for StudySpec {
@@ -208,6 +214,7 @@ impl Default for StudySpec {
             min_mac: 0.5,
             frf: Vec::new(),
             exact: None,
+            reuse_parts: true,
         }
     }
 }
@@ -570,18 +577,54 @@ impl Drop for SilenceInner {
     }
 }
 
+/// The options of every analysis of a study.
+fn system_options(spec: &StudySpec) -> SystemOptions {
+    SystemOptions {
+        structural_modes: spec.count,
+        solver: Some(spec.solver),
+        ..Default::default()
+    }
+}
+
 /// Builds the system of one design and its modes.
 pub fn analyse(config: &Config, spec: &StudySpec) -> Result<ModeSet> {
-    let system = TyreSystem::build(
-        config,
-        spec.variant,
-        &SystemOptions {
-            structural_modes: spec.count,
-            solver: Some(spec.solver),
-            ..Default::default()
-        },
-    )?;
-    tracking::mode_set(&system, spec.count, spec.damped)
+    analyse_with_parts(config, spec, None).map(|(set, _)| set)
+}
+
+/// [`analyse`], the system built taking over `parts` where they fit
+/// ([`TyreSystem::build_with_parts`]: bit-identical); the system is returned for the next run.
+pub fn analyse_with_parts(
+    config: &Config,
+    spec: &StudySpec,
+    parts: Option<ReusableParts>,
+) -> Result<(ModeSet, TyreSystem)> {
+    let system = TyreSystem::build_with_parts(config, spec.variant, &system_options(spec), parts)?;
+    let set = tracking::mode_set(&system, spec.count, spec.damped)?;
+    Ok((set, system))
+}
+
+/// The parts a run of `config` takes over: the worker's previous run's (`last`, moved) when
+/// they fit at least as well as the nominal design's (`shared`, copied).
+fn parts_for(
+    config: &Config,
+    spec: &StudySpec,
+    last: &mut Option<ReusableParts>,
+    shared: Option<&ReusableParts>,
+) -> Option<ReusableParts> {
+    let options = system_options(spec);
+    let score = |p: &ReusableParts| {
+        let r = p.fits(config, spec.variant, &options);
+        usize::from(r.meshes) + usize::from(r.cavity)
+    };
+    let last_score = last.as_ref().map_or(0, score);
+    let shared_score = shared.map_or(0, score);
+    if last_score > 0 && last_score >= shared_score {
+        last.take()
+    } else if shared_score > 0 {
+        shared.cloned()
+    } else {
+        None
+    }
 }
 
 /// The nominal modes (below `f_max_hz`) of a mode set.
@@ -606,18 +649,12 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
     let mut nominal_config = base.clone();
     nominal_config.solver = spec.solver;
     nominal_config.exact_modes = spec.exact;
-    let nominal_system = TyreSystem::build(
-        &nominal_config,
-        spec.variant,
-        &SystemOptions {
-            structural_modes: spec.count,
-            solver: Some(spec.solver),
-            ..Default::default()
-        },
-    )?;
+    let nominal_system = TyreSystem::build(&nominal_config, spec.variant, &system_options(spec))?;
     let solver = nominal_system.path.clone();
     let nominal_all = tracking::mode_set(&nominal_system, spec.count, spec.damped)?;
-    drop(nominal_system);
+    let shared = spec
+        .reuse_parts
+        .then(|| nominal_system.into_reusable_parts());
     let nominal = nominal_subset(&nominal_all, spec.f_max_hz);
     if nominal.entries.is_empty() {
         return Err(Error::Input(format!(
@@ -646,45 +683,59 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
         .par_iter()
         .zip(&points)
         .enumerate()
-        .map(|(r, (config, point))| {
-            let t = Instant::now();
-            let outcome =
-                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| analyse(config, spec)))
-                    .unwrap_or_else(|_| {
-                        Err(Error::Solve(
-                            "the analysis panicked (an internal error; please report it)".into(),
-                        ))
-                    });
-            let result = match outcome {
-                Ok(set) => {
-                    let matches = tracking::track(&nominal, &set, spec.min_mac);
-                    let modes: Vec<RunMode> = matches
-                        .iter()
-                        .map(|m| match m {
-                            Some(m) => {
-                                let e = &set.entries[m.entry];
-                                RunMode {
-                                    frequency_hz: Some(e.frequency_hz),
-                                    damping_ratio: e.damping_ratio,
-                                    mac: Some(m.mac),
-                                    run_label: Some(e.label.clone()),
-                                    run_entry: Some(m.entry),
+        .map_init(
+            || None::<ReusableParts>,
+            |last, (r, (config, point))| {
+                let t = Instant::now();
+                let parts = if spec.reuse_parts {
+                    parts_for(config, spec, last, shared.as_ref())
+                } else {
+                    None
+                };
+                let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    analyse_with_parts(config, spec, parts)
+                }))
+                .unwrap_or_else(|_| {
+                    Err(Error::Solve(
+                        "the analysis panicked (an internal error; please report it)".into(),
+                    ))
+                })
+                .map(|(set, system)| {
+                    if spec.reuse_parts {
+                        *last = Some(system.into_reusable_parts());
+                    }
+                    set
+                });
+                let result = match outcome {
+                    Ok(set) => {
+                        let matches = tracking::track(&nominal, &set, spec.min_mac);
+                        let modes: Vec<RunMode> = matches
+                            .iter()
+                            .map(|m| match m {
+                                Some(m) => {
+                                    let e = &set.entries[m.entry];
+                                    RunMode {
+                                        frequency_hz: Some(e.frequency_hz),
+                                        damping_ratio: e.damping_ratio,
+                                        mac: Some(m.mac),
+                                        run_label: Some(e.label.clone()),
+                                        run_entry: Some(m.entry),
+                                    }
                                 }
-                            }
-                            None => RunMode {
-                                frequency_hz: None,
-                                damping_ratio: None,
-                                mac: None,
-                                run_label: None,
-                                run_entry: None,
-                            },
-                        })
-                        .collect();
-                    let frf: Vec<RunFrf> = spec
-                        .frf
-                        .iter()
-                        .map(|f| {
-                            match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                                None => RunMode {
+                                    frequency_hz: None,
+                                    damping_ratio: None,
+                                    mac: None,
+                                    run_label: None,
+                                    run_entry: None,
+                                },
+                            })
+                            .collect();
+                        let frf: Vec<RunFrf> = spec
+                            .frf
+                            .iter()
+                            .map(|f| {
+                                match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                                 study_frf::frf_peak(config, spec.variant, f)
                             })) {
                                 Ok(Ok(peak)) => RunFrf {
@@ -703,47 +754,48 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                                     ),
                                 },
                             }
-                        })
-                        .collect();
-                    let failed_frf: Vec<String> = spec
-                        .frf
-                        .iter()
-                        .zip(&frf)
-                        .filter_map(|(f, x)| {
-                            x.message
-                                .as_ref()
-                                .map(|m| format!("FRF `{}` failed: {m}", f.name()))
-                        })
-                        .collect();
-                    RunResult {
+                            })
+                            .collect();
+                        let failed_frf: Vec<String> = spec
+                            .frf
+                            .iter()
+                            .zip(&frf)
+                            .filter_map(|(f, x)| {
+                                x.message
+                                    .as_ref()
+                                    .map(|m| format!("FRF `{}` failed: {m}", f.name()))
+                            })
+                            .collect();
+                        RunResult {
+                            run: r + 1,
+                            values: point.clone(),
+                            status: if failed_frf.is_empty() {
+                                RunStatus::Ok
+                            } else {
+                                RunStatus::Failed
+                            },
+                            message: (!failed_frf.is_empty()).then(|| failed_frf.join("; ")),
+                            untracked: modes.iter().filter(|m| m.frequency_hz.is_none()).count(),
+                            modes,
+                            frf,
+                            time_s: t.elapsed().as_secs_f64(),
+                        }
+                    }
+                    Err(e) => RunResult {
                         run: r + 1,
                         values: point.clone(),
-                        status: if failed_frf.is_empty() {
-                            RunStatus::Ok
-                        } else {
-                            RunStatus::Failed
-                        },
-                        message: (!failed_frf.is_empty()).then(|| failed_frf.join("; ")),
-                        untracked: modes.iter().filter(|m| m.frequency_hz.is_none()).count(),
-                        modes,
-                        frf,
+                        status: RunStatus::Failed,
+                        message: Some(e.to_string()),
+                        modes: Vec::new(),
+                        frf: Vec::new(),
+                        untracked: 0,
                         time_s: t.elapsed().as_secs_f64(),
-                    }
-                }
-                Err(e) => RunResult {
-                    run: r + 1,
-                    values: point.clone(),
-                    status: RunStatus::Failed,
-                    message: Some(e.to_string()),
-                    modes: Vec::new(),
-                    frf: Vec::new(),
-                    untracked: 0,
-                    time_s: t.elapsed().as_secs_f64(),
-                },
-            };
-            bar.inc(1);
-            result
-        })
+                    },
+                };
+                bar.inc(1);
+                result
+            },
+        )
         .collect();
     drop(silence);
     drop(bar);

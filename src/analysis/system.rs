@@ -53,6 +53,9 @@ use crate::solve::frf::{Observation, ReducedObservation, ResponseKind, SparseVec
 use crate::solve::reduced::{real_eigen_skipping_flutter, sparse_gram, ComplexMode, ReducedModel};
 use crate::solve::refine::{ExactPair, QuadraticEigenproblem, RefineParams};
 
+mod reuse;
+pub use reuse::{ReusableParts, Reused};
+
 /// What to build.
 #[derive(Debug, Clone)]
 pub struct SystemOptions {
@@ -218,9 +221,10 @@ pub struct TyreSystem {
     /// Whether modes are refined to exact eigenpairs of their block
     /// ([`SystemOptions::refine`]).
     pub refine: bool,
-    /// The config it was built from with the values a rebuild may change cleared
-    /// ([`Self::build_reusing`]).
-    reuse_key: Config,
+    /// The keys of the parts a rebuild may take over ([`reuse`]).
+    reuse_keys: reuse::ReuseKeys,
+    /// Which parts this build took over.
+    reused: reuse::Reused,
     /// The cavity's circulant blocks (cyclic path), kept for a rebuild.
     acoustic_blocks: Option<AcousticBlocks>,
     /// Each block's exact eigenproblem (u-p system and symbolic LU), built on first use.
@@ -555,28 +559,6 @@ fn harmonic_threshold(
     Ok((hi, c_hi, analysis))
 }
 
-/// What a rebuild may take over from a previous system ([`TyreSystem::build_reusing`]).
-struct KeptParts {
-    cavity: Option<CavityModel>,
-    cyclic: Option<CyclicSymmetry>,
-    note: Option<String>,
-    rim: Option<crate::post::identify_wheel::RimStations>,
-    acoustic_blocks: Option<AcousticBlocks>,
-}
-
-/// `config` on `choice` with the values [`TyreSystem::build_reusing`] may change between
-/// builds cleared: the sidewall spring stiffnesses and the spin speed. Neither enters the
-/// meshes, the cavity model, the cyclic symmetry or the wheel's rim stations.
-fn reuse_key(config: &Config, choice: SolverChoice) -> Config {
-    let mut key = config.clone();
-    key.sidewall.axial_stiffness = None;
-    key.sidewall.tangential_stiffness = None;
-    key.sidewall.radial_stiffness = None;
-    key.tyre.rotation_speed = 0.0;
-    key.solver = choice;
-    key
-}
-
 impl TyreSystem {
     /// Builds, inflates and reduces the model of `variant` on the solver path of
     /// `options.solver` (or the config's).
@@ -584,62 +566,69 @@ impl TyreSystem {
         Self::build_reusing(config, variant, options, None)
     }
 
-    /// [`Self::build`], taking over from `previous` what does not change when only the
-    /// sidewall spring stiffnesses (a calibration iterate) or the spin speed (a Campbell
-    /// speed) differ: the cavity model, the cyclic symmetry, the cavity's circulant blocks and
-    /// the wheel's rim stations. The same operations on the same values as [`Self::build`],
-    /// so the results are bit-identical; when `previous` is of another variant, solver path
-    /// or config in any other value, everything is built anew.
+    /// [`Self::build`], taking over from `previous` the parts that do not depend on the
+    /// values that differ ([`Self::build_with_parts`]).
     pub fn build_reusing(
         config: &Config,
         variant: Variant,
         options: &SystemOptions,
         previous: Option<TyreSystem>,
     ) -> Result<Self> {
+        Self::build_with_parts(
+            config,
+            variant,
+            options,
+            previous.map(TyreSystem::into_reusable_parts),
+        )
+    }
+
+    /// [`Self::build`], taking over from `parts` (of an earlier build) what does not depend
+    /// on the values that differ ([`reuse`]): with the same meshes (only materials, masses,
+    /// springs, dashpots, pressure, prestress or spin differ) the cyclic symmetry and the
+    /// wheel's rim stations, with the same gas too the cavity model and its circulant
+    /// blocks. The same operations on the same values as [`Self::build`], so the results
+    /// are bit-identical; parts of another variant, solver path or geometry are not used.
+    pub fn build_with_parts(
+        config: &Config,
+        variant: Variant,
+        options: &SystemOptions,
+        parts: Option<ReusableParts>,
+    ) -> Result<Self> {
         let t0 = Instant::now();
         let choice = options.solver.unwrap_or(config.solver);
-        let key = reuse_key(config, choice);
-        let kept = previous
-            .filter(|p| p.variant == variant && p.reuse_key == key)
-            .map(|p| KeptParts {
-                cavity: p.cavity,
-                cyclic: p.cyclic,
-                note: p.path.note,
-                rim: p.rim,
-                acoustic_blocks: p.acoustic_blocks,
-            });
+        let keys = reuse::ReuseKeys::of(config, choice);
+        let (taken, reused) = parts.map(|p| p.take(variant, &keys)).unwrap_or_default();
         let structure = StructuralModel::build(config, variant)?;
-        let (cavity, cyclic, note, kept_rim, kept_acoustic) = match kept {
-            Some(k) => (k.cavity, k.cyclic, k.note, Some(k.rim), k.acoustic_blocks),
-            None => {
-                let cavity = if variant.has_cavity() {
-                    Some(CavityModel::build(config, &structure)?)
-                } else {
-                    None
-                };
-                let (cyclic, note) = match choice {
-                    SolverChoice::ThreeD => (None, None),
-                    SolverChoice::Auto | SolverChoice::Cyclic => {
-                        let pressure_nodes: &[crate::geometry::Vec3] =
-                            cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
-                        match crate::solve::cyclic::detect(
-                            &structure,
-                            pressure_nodes,
-                            &divisions(config, variant),
-                        ) {
-                            Ok(sym) => (Some(sym), None),
-                            Err(why) if choice == SolverChoice::Cyclic => {
-                                return Err(Error::Input(format!(
-                                    "--solver cyclic: the model is not rotationally periodic ({why}); use --solver 3d"
-                                )))
-                            }
-                            Err(why) => (None, Some(format!("not rotationally periodic: {why}"))),
-                        }
-                    }
-                };
-                (cavity, cyclic, note, None, None)
-            }
+        let cavity = match taken.cavity {
+            Some(c) => c,
+            None if variant.has_cavity() => Some(CavityModel::build(config, &structure)?),
+            None => None,
         };
+        let (cyclic, note) = match taken.cyclic {
+            Some(kept) => kept,
+            None => match choice {
+                SolverChoice::ThreeD => (None, None),
+                SolverChoice::Auto | SolverChoice::Cyclic => {
+                    let pressure_nodes: &[crate::geometry::Vec3] =
+                        cavity.as_ref().map_or(&[], |c| &c.mesh.nodes);
+                    match crate::solve::cyclic::detect(
+                        &structure,
+                        pressure_nodes,
+                        &divisions(config, variant),
+                    ) {
+                        Ok(sym) => (Some(sym), None),
+                        Err(why) if choice == SolverChoice::Cyclic => {
+                            return Err(Error::Input(format!(
+                                "--solver cyclic: the model is not rotationally periodic ({why}); use --solver 3d"
+                            )))
+                        }
+                        Err(why) => (None, Some(format!("not rotationally periodic: {why}"))),
+                    }
+                }
+            },
+        };
+        let kept_rim = taken.rim;
+        let kept_acoustic = taken.acoustic_blocks;
         let mut timing = SystemTiming {
             build_s: t0.elapsed().as_secs_f64(),
             ..Default::default()
@@ -881,7 +870,8 @@ impl TyreSystem {
             timing,
             rim: kept_rim.unwrap_or_else(|| rim_stations(&structure)),
             full_mass,
-            reuse_key: key,
+            reuse_keys: keys,
+            reused,
             acoustic_blocks,
             structure,
             refine,

@@ -912,6 +912,7 @@ fn run(cli: Cli) -> Result<()> {
                     .map(|s| tyrering::analysis::study_frf::FrfPeakSpec::parse(s))
                     .collect::<Result<Vec<_>>>()?,
                 exact: solver.exact.0,
+                ..Default::default()
             };
             spec.check()?;
             if plot.is_some() {
