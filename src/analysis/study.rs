@@ -32,7 +32,7 @@ use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use super::study_frf::{self, FrfPeak, FrfPeakSpec};
-use super::system::{ReusableParts, SolverPath, SystemOptions, TyreSystem};
+use super::system::{ReusableParts, Reused, SolverPath, SystemOptions, TyreSystem};
 use super::tracking::{self, ModeSet};
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
@@ -544,6 +544,9 @@ pub struct RunResult {
     pub untracked: usize,
     /// Wall-clock seconds of the run.
     pub time_s: f64,
+    /// The parts the run's system took over ([`StudySpec::reuse_parts`]); not written.
+    #[serde(skip)]
+    pub reused: Reused,
 }
 
 /// The result of a study.
@@ -687,6 +690,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
             || None::<ReusableParts>,
             |last, (r, (config, point))| {
                 let t = Instant::now();
+                let mut reused = Reused::default();
                 let parts = if spec.reuse_parts {
                     parts_for(config, spec, last, shared.as_ref())
                 } else {
@@ -701,6 +705,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                     ))
                 })
                 .map(|(set, system)| {
+                    reused = system.reused();
                     if spec.reuse_parts {
                         *last = Some(system.into_reusable_parts());
                     }
@@ -779,6 +784,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                             modes,
                             frf,
                             time_s: t.elapsed().as_secs_f64(),
+                            reused,
                         }
                     }
                     Err(e) => RunResult {
@@ -790,6 +796,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                         frf: Vec::new(),
                         untracked: 0,
                         time_s: t.elapsed().as_secs_f64(),
+                        reused,
                     },
                 };
                 bar.inc(1);
