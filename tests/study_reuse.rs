@@ -3,7 +3,7 @@
 //! key of every class, and takes over only what the key leaves unchanged: a mass, a modulus
 //! or the pressure keep the meshes and the gas (symmetry, rim stations, cavity), the gas keeps
 //! only the meshes, a length keeps nothing. And a sweep of the full model with reuse gives
-//! the output of the same sweep without it, bit for bit.
+//! the output of the same sweep without it, bit for bit, the runs handing their parts on.
 
 use tyrering::analysis::study::{run_study, Factor, StudySpec};
 use tyrering::analysis::system::{Reused, SystemOptions, TyreSystem};
@@ -144,7 +144,13 @@ fn a_full_model_sweep_with_reuse_equals_the_sweep_without_bit_for_bit() {
         ..Default::default()
     };
     let base = Config::paper_default();
-    let with = run_study(&base, &spec).unwrap();
+    // with reuse on one worker (the runs in order, so the second and third runs of the other
+    // thickness find the first one's parts), without on the default pool
+    let with = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run_study(&base, &spec).unwrap());
     let without = run_study(
         &base,
         &StudySpec {
@@ -166,10 +172,18 @@ fn a_full_model_sweep_with_reuse_equals_the_sweep_without_bit_for_bit() {
             assert_eq!(x.mac.map(f64::to_bits), y.mac.map(f64::to_bits));
             assert_eq!(x.run_entry, y.run_entry);
         }
-        // the runs of the nominal thickness take over the symmetry and the cavity
-        if a.values[0] == 0.0141 {
-            assert!(a.reused.meshes && a.reused.cavity, "run {}", a.run);
-        }
+        // the runs of the nominal thickness take over the nominal design's symmetry and
+        // cavity, the first run of the other thickness nothing, the next ones its parts
+        let all = a.run != 4;
+        assert_eq!(
+            a.reused,
+            Reused {
+                meshes: all,
+                cavity: all
+            },
+            "run {}",
+            a.run
+        );
         eprintln!(
             "run {} {:?}: {:.2} s with reuse ({:?}), {:.2} s without",
             a.run, a.values, a.time_s, a.reused, b.time_s

@@ -606,27 +606,49 @@ pub fn analyse_with_parts(
     Ok((set, system))
 }
 
-/// The parts a run of `config` takes over: the worker's previous run's (`last`, moved) when
-/// they fit at least as well as the nominal design's (`shared`, copied).
-fn parts_for(
-    config: &Config,
-    spec: &StudySpec,
-    last: &mut Option<ReusableParts>,
-    shared: Option<&ReusableParts>,
-) -> Option<ReusableParts> {
-    let options = system_options(spec);
-    let score = |p: &ReusableParts| {
-        let r = p.fits(config, spec.variant, &options);
-        usize::from(r.meshes) + usize::from(r.cavity)
-    };
-    let last_score = last.as_ref().map_or(0, score);
-    let shared_score = shared.map_or(0, score);
-    if last_score > 0 && last_score >= shared_score {
-        last.take()
-    } else if shared_score > 0 {
-        shared.cloned()
-    } else {
-        None
+/// The parts the runs of a study hand on ([`StudySpec::reuse_parts`]): the nominal design's,
+/// kept for the whole study and copied to every run they fit, and the most recent runs'
+/// (at most [`PartsCache::RECENT`]), each moved to one run that fits it and replaced by that
+/// run's own. Any run may take any entry, whichever worker ran it: the reuse is exact, so
+/// the scheduling cannot change a result.
+struct PartsCache {
+    nominal: Option<ReusableParts>,
+    recent: std::sync::Mutex<std::collections::VecDeque<ReusableParts>>,
+}
+
+impl PartsCache {
+    /// Recent runs' parts kept (a 2-D grid's runs of one geometry share them; more would
+    /// only hold memory).
+    const RECENT: usize = 4;
+
+    /// The best-fitting parts for a run of `config`: the symmetry and the cavity over the
+    /// symmetry alone, a recent run's (moved) over the nominal design's (copied) on a tie.
+    fn take(&self, config: &Config, spec: &StudySpec) -> Option<ReusableParts> {
+        let options = system_options(spec);
+        let score = |p: &ReusableParts| {
+            let r = p.fits(config, spec.variant, &options);
+            usize::from(r.meshes) + usize::from(r.cavity)
+        };
+        let nominal_score = self.nominal.as_ref().map_or(0, score);
+        let mut recent = self.recent.lock().unwrap_or_else(|e| e.into_inner());
+        let best = (0..recent.len())
+            .map(|i| (score(&recent[i]), i))
+            .max_by_key(|&(s, i)| (s, std::cmp::Reverse(i)));
+        match best {
+            Some((s, i)) if s > 0 && s >= nominal_score => recent.remove(i),
+            _ if nominal_score > 0 => {
+                drop(recent);
+                self.nominal.clone()
+            }
+            _ => None,
+        }
+    }
+
+    /// Keeps a finished run's parts for the next runs.
+    fn put(&self, parts: ReusableParts) {
+        let mut recent = self.recent.lock().unwrap_or_else(|e| e.into_inner());
+        recent.push_front(parts);
+        recent.truncate(Self::RECENT);
     }
 }
 
@@ -655,9 +677,12 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
     let nominal_system = TyreSystem::build(&nominal_config, spec.variant, &system_options(spec))?;
     let solver = nominal_system.path.clone();
     let nominal_all = tracking::mode_set(&nominal_system, spec.count, spec.damped)?;
-    let shared = spec
-        .reuse_parts
-        .then(|| nominal_system.into_reusable_parts());
+    let cache = PartsCache {
+        nominal: spec
+            .reuse_parts
+            .then(|| nominal_system.into_reusable_parts()),
+        recent: Default::default(),
+    };
     let nominal = nominal_subset(&nominal_all, spec.f_max_hz);
     if nominal.entries.is_empty() {
         return Err(Error::Input(format!(
@@ -686,61 +711,59 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
         .par_iter()
         .zip(&points)
         .enumerate()
-        .map_init(
-            || None::<ReusableParts>,
-            |last, (r, (config, point))| {
-                let t = Instant::now();
-                let mut reused = Reused::default();
-                let parts = if spec.reuse_parts {
-                    parts_for(config, spec, last, shared.as_ref())
-                } else {
-                    None
-                };
-                let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    analyse_with_parts(config, spec, parts)
-                }))
-                .unwrap_or_else(|_| {
-                    Err(Error::Solve(
-                        "the analysis panicked (an internal error; please report it)".into(),
-                    ))
-                })
-                .map(|(set, system)| {
-                    reused = system.reused();
-                    if spec.reuse_parts {
-                        *last = Some(system.into_reusable_parts());
-                    }
-                    set
-                });
-                let result = match outcome {
-                    Ok(set) => {
-                        let matches = tracking::track(&nominal, &set, spec.min_mac);
-                        let modes: Vec<RunMode> = matches
-                            .iter()
-                            .map(|m| match m {
-                                Some(m) => {
-                                    let e = &set.entries[m.entry];
-                                    RunMode {
-                                        frequency_hz: Some(e.frequency_hz),
-                                        damping_ratio: e.damping_ratio,
-                                        mac: Some(m.mac),
-                                        run_label: Some(e.label.clone()),
-                                        run_entry: Some(m.entry),
-                                    }
+        .map(|(r, (config, point))| {
+            let t = Instant::now();
+            let mut reused = Reused::default();
+            let parts = if spec.reuse_parts {
+                cache.take(config, spec)
+            } else {
+                None
+            };
+            let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                analyse_with_parts(config, spec, parts)
+            }))
+            .unwrap_or_else(|_| {
+                Err(Error::Solve(
+                    "the analysis panicked (an internal error; please report it)".into(),
+                ))
+            })
+            .map(|(set, system)| {
+                reused = system.reused();
+                if spec.reuse_parts {
+                    cache.put(system.into_reusable_parts());
+                }
+                set
+            });
+            let result = match outcome {
+                Ok(set) => {
+                    let matches = tracking::track(&nominal, &set, spec.min_mac);
+                    let modes: Vec<RunMode> = matches
+                        .iter()
+                        .map(|m| match m {
+                            Some(m) => {
+                                let e = &set.entries[m.entry];
+                                RunMode {
+                                    frequency_hz: Some(e.frequency_hz),
+                                    damping_ratio: e.damping_ratio,
+                                    mac: Some(m.mac),
+                                    run_label: Some(e.label.clone()),
+                                    run_entry: Some(m.entry),
                                 }
-                                None => RunMode {
-                                    frequency_hz: None,
-                                    damping_ratio: None,
-                                    mac: None,
-                                    run_label: None,
-                                    run_entry: None,
-                                },
-                            })
-                            .collect();
-                        let frf: Vec<RunFrf> = spec
-                            .frf
-                            .iter()
-                            .map(|f| {
-                                match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                            }
+                            None => RunMode {
+                                frequency_hz: None,
+                                damping_ratio: None,
+                                mac: None,
+                                run_label: None,
+                                run_entry: None,
+                            },
+                        })
+                        .collect();
+                    let frf: Vec<RunFrf> = spec
+                        .frf
+                        .iter()
+                        .map(|f| {
+                            match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                                 study_frf::frf_peak(config, spec.variant, f)
                             })) {
                                 Ok(Ok(peak)) => RunFrf {
@@ -759,50 +782,49 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                                     ),
                                 },
                             }
-                            })
-                            .collect();
-                        let failed_frf: Vec<String> = spec
-                            .frf
-                            .iter()
-                            .zip(&frf)
-                            .filter_map(|(f, x)| {
-                                x.message
-                                    .as_ref()
-                                    .map(|m| format!("FRF `{}` failed: {m}", f.name()))
-                            })
-                            .collect();
-                        RunResult {
-                            run: r + 1,
-                            values: point.clone(),
-                            status: if failed_frf.is_empty() {
-                                RunStatus::Ok
-                            } else {
-                                RunStatus::Failed
-                            },
-                            message: (!failed_frf.is_empty()).then(|| failed_frf.join("; ")),
-                            untracked: modes.iter().filter(|m| m.frequency_hz.is_none()).count(),
-                            modes,
-                            frf,
-                            time_s: t.elapsed().as_secs_f64(),
-                            reused,
-                        }
-                    }
-                    Err(e) => RunResult {
+                        })
+                        .collect();
+                    let failed_frf: Vec<String> = spec
+                        .frf
+                        .iter()
+                        .zip(&frf)
+                        .filter_map(|(f, x)| {
+                            x.message
+                                .as_ref()
+                                .map(|m| format!("FRF `{}` failed: {m}", f.name()))
+                        })
+                        .collect();
+                    RunResult {
                         run: r + 1,
                         values: point.clone(),
-                        status: RunStatus::Failed,
-                        message: Some(e.to_string()),
-                        modes: Vec::new(),
-                        frf: Vec::new(),
-                        untracked: 0,
+                        status: if failed_frf.is_empty() {
+                            RunStatus::Ok
+                        } else {
+                            RunStatus::Failed
+                        },
+                        message: (!failed_frf.is_empty()).then(|| failed_frf.join("; ")),
+                        untracked: modes.iter().filter(|m| m.frequency_hz.is_none()).count(),
+                        modes,
+                        frf,
                         time_s: t.elapsed().as_secs_f64(),
                         reused,
-                    },
-                };
-                bar.inc(1);
-                result
-            },
-        )
+                    }
+                }
+                Err(e) => RunResult {
+                    run: r + 1,
+                    values: point.clone(),
+                    status: RunStatus::Failed,
+                    message: Some(e.to_string()),
+                    modes: Vec::new(),
+                    frf: Vec::new(),
+                    untracked: 0,
+                    time_s: t.elapsed().as_secs_f64(),
+                    reused,
+                },
+            };
+            bar.inc(1);
+            result
+        })
         .collect();
     drop(silence);
     drop(bar);
