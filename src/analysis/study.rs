@@ -32,7 +32,7 @@ use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use super::study_frf::{self, FrfPeak, FrfPeakSpec};
-use super::system::{SolverPath, SystemOptions, TyreSystem};
+use super::system::{ReusableParts, Reused, SolverPath, SystemOptions, TyreSystem};
 use super::tracking::{self, ModeSet};
 use crate::config::{Config, SolverChoice};
 use crate::error::{Error, Result};
@@ -192,6 +192,12 @@ pub struct StudySpec {
     /// `Some(true)` on both paths, `Some(false)` the reduced model's values. Applied to the
     /// nominal design and every run ([`Config::exact_modes`]).
     pub exact: Option<bool>,
+    /// Each run takes over from the nominal design or the worker's previous run the parts
+    /// that do not depend on the values that differ
+    /// ([`TyreSystem::build_with_parts`]; bit-identical results). `false`: every run built
+    /// from scratch (the old path, for comparisons). Not written to the output.
+    #[serde(skip_serializing)]
+    pub reuse_parts: bool,
 }
 
 impl Default for StudySpec {
@@ -208,6 +214,7 @@ impl Default for StudySpec {
             min_mac: 0.5,
             frf: Vec::new(),
             exact: None,
+            reuse_parts: true,
         }
     }
 }
@@ -537,6 +544,9 @@ pub struct RunResult {
     pub untracked: usize,
     /// Wall-clock seconds of the run.
     pub time_s: f64,
+    /// The parts the run's system took over ([`StudySpec::reuse_parts`]); not written.
+    #[serde(skip)]
+    pub reused: Reused,
 }
 
 /// The result of a study.
@@ -570,18 +580,76 @@ impl Drop for SilenceInner {
     }
 }
 
+/// The options of every analysis of a study.
+fn system_options(spec: &StudySpec) -> SystemOptions {
+    SystemOptions {
+        structural_modes: spec.count,
+        solver: Some(spec.solver),
+        ..Default::default()
+    }
+}
+
 /// Builds the system of one design and its modes.
 pub fn analyse(config: &Config, spec: &StudySpec) -> Result<ModeSet> {
-    let system = TyreSystem::build(
-        config,
-        spec.variant,
-        &SystemOptions {
-            structural_modes: spec.count,
-            solver: Some(spec.solver),
-            ..Default::default()
-        },
-    )?;
-    tracking::mode_set(&system, spec.count, spec.damped)
+    analyse_with_parts(config, spec, None).map(|(set, _)| set)
+}
+
+/// [`analyse`], the system built taking over `parts` where they fit
+/// ([`TyreSystem::build_with_parts`]: bit-identical); the system is returned for the next run.
+pub fn analyse_with_parts(
+    config: &Config,
+    spec: &StudySpec,
+    parts: Option<ReusableParts>,
+) -> Result<(ModeSet, TyreSystem)> {
+    let system = TyreSystem::build_with_parts(config, spec.variant, &system_options(spec), parts)?;
+    let set = tracking::mode_set(&system, spec.count, spec.damped)?;
+    Ok((set, system))
+}
+
+/// The parts the runs of a study hand on ([`StudySpec::reuse_parts`]): the nominal design's,
+/// kept for the whole study and copied to every run they fit, and the most recent runs'
+/// (at most [`PartsCache::RECENT`]), each moved to one run that fits it and replaced by that
+/// run's own. Any run may take any entry, whichever worker ran it: the reuse is exact, so
+/// the scheduling cannot change a result.
+struct PartsCache {
+    nominal: Option<ReusableParts>,
+    recent: std::sync::Mutex<std::collections::VecDeque<ReusableParts>>,
+}
+
+impl PartsCache {
+    /// Recent runs' parts kept (a 2-D grid's runs of one geometry share them; more would
+    /// only hold memory).
+    const RECENT: usize = 4;
+
+    /// The best-fitting parts for a run of `config`: the symmetry and the cavity over the
+    /// symmetry alone, a recent run's (moved) over the nominal design's (copied) on a tie.
+    fn take(&self, config: &Config, spec: &StudySpec) -> Option<ReusableParts> {
+        let options = system_options(spec);
+        let score = |p: &ReusableParts| {
+            let r = p.fits(config, spec.variant, &options);
+            usize::from(r.meshes) + usize::from(r.cavity)
+        };
+        let nominal_score = self.nominal.as_ref().map_or(0, score);
+        let mut recent = self.recent.lock().unwrap_or_else(|e| e.into_inner());
+        let best = (0..recent.len())
+            .map(|i| (score(&recent[i]), i))
+            .max_by_key(|&(s, i)| (s, std::cmp::Reverse(i)));
+        match best {
+            Some((s, i)) if s > 0 && s >= nominal_score => recent.remove(i),
+            _ if nominal_score > 0 => {
+                drop(recent);
+                self.nominal.clone()
+            }
+            _ => None,
+        }
+    }
+
+    /// Keeps a finished run's parts for the next runs.
+    fn put(&self, parts: ReusableParts) {
+        let mut recent = self.recent.lock().unwrap_or_else(|e| e.into_inner());
+        recent.push_front(parts);
+        recent.truncate(Self::RECENT);
+    }
 }
 
 /// The nominal modes (below `f_max_hz`) of a mode set.
@@ -606,18 +674,15 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
     let mut nominal_config = base.clone();
     nominal_config.solver = spec.solver;
     nominal_config.exact_modes = spec.exact;
-    let nominal_system = TyreSystem::build(
-        &nominal_config,
-        spec.variant,
-        &SystemOptions {
-            structural_modes: spec.count,
-            solver: Some(spec.solver),
-            ..Default::default()
-        },
-    )?;
+    let nominal_system = TyreSystem::build(&nominal_config, spec.variant, &system_options(spec))?;
     let solver = nominal_system.path.clone();
     let nominal_all = tracking::mode_set(&nominal_system, spec.count, spec.damped)?;
-    drop(nominal_system);
+    let cache = PartsCache {
+        nominal: spec
+            .reuse_parts
+            .then(|| nominal_system.into_reusable_parts()),
+        recent: Default::default(),
+    };
     let nominal = nominal_subset(&nominal_all, spec.f_max_hz);
     if nominal.entries.is_empty() {
         return Err(Error::Input(format!(
@@ -648,13 +713,27 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
         .enumerate()
         .map(|(r, (config, point))| {
             let t = Instant::now();
-            let outcome =
-                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| analyse(config, spec)))
-                    .unwrap_or_else(|_| {
-                        Err(Error::Solve(
-                            "the analysis panicked (an internal error; please report it)".into(),
-                        ))
-                    });
+            let mut reused = Reused::default();
+            let parts = if spec.reuse_parts {
+                cache.take(config, spec)
+            } else {
+                None
+            };
+            let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                analyse_with_parts(config, spec, parts)
+            }))
+            .unwrap_or_else(|_| {
+                Err(Error::Solve(
+                    "the analysis panicked (an internal error; please report it)".into(),
+                ))
+            })
+            .map(|(set, system)| {
+                reused = system.reused();
+                if spec.reuse_parts {
+                    cache.put(system.into_reusable_parts());
+                }
+                set
+            });
             let result = match outcome {
                 Ok(set) => {
                     let matches = tracking::track(&nominal, &set, spec.min_mac);
@@ -728,6 +807,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                         modes,
                         frf,
                         time_s: t.elapsed().as_secs_f64(),
+                        reused,
                     }
                 }
                 Err(e) => RunResult {
@@ -739,6 +819,7 @@ pub fn run_study(base: &Config, spec: &StudySpec) -> Result<SweepResult> {
                     frf: Vec::new(),
                     untracked: 0,
                     time_s: t.elapsed().as_secs_f64(),
+                    reused,
                 },
             };
             bar.inc(1);
