@@ -524,14 +524,18 @@ fn harmonic_threshold(harmonics: &[SystemMatrices], target: usize) -> Result<Har
             .map(|h| count_one(h, lambda))
             .collect()
     };
-    // bracket, then bisect on log(lambda); a harmonic whose counts at both ends of the
-    // bracket agree has no eigenvalue inside it and is not factorized again
-    let mut lo = crate::solve::eigen::hz_to_lambda(1.0);
+    // bracket, then narrow it; a harmonic whose counts at both ends of the bracket agree has
+    // no eigenvalue inside it and is not factorized again. The lower end starts at lambda = 0
+    // with counts 0 without a factorization: a lower bound is enough for that rule (counts
+    // grow with lambda, so a harmonic with none below `hi` has none below any `mid`), and the
+    // result is read at `hi` only.
+    let mut lo = 0.0;
     let mut hi = crate::solve::eigen::hz_to_lambda(400.0);
-    let mut c_lo = all(lo)?;
+    let mut c_lo = vec![0; solvers.len()];
     let mut c_hi = all(hi)?;
+    let sum = |c: &[usize]| c.iter().sum::<usize>();
     let mut tries = 0;
-    while c_hi.iter().sum::<usize>() < target {
+    while sum(&c_hi) < target {
         lo = hi;
         c_lo = c_hi;
         hi *= 4.0;
@@ -544,12 +548,24 @@ fn harmonic_threshold(harmonics: &[SystemMatrices], target: usize) -> Result<Har
             )));
         }
     }
-    for _ in 0..40 {
-        // exactly `target` below `hi`: no smaller bracket changes the counts
-        if hi / lo < 1.0 + 1e-3 || c_hi.iter().sum::<usize>() == target {
+    // safeguarded regula falsi on the total count (locally about linear in lambda), every
+    // second step a bisection unless the step before halved the bracket
+    let mut halved = true;
+    for step in 0..60 {
+        // exactly `target` below `hi`: no smaller bracket changes the counts; or the bracket
+        // holds one (double) eigenvalue that no bracket splits
+        if sum(&c_hi) == target || (lo > 0.0 && hi / lo < 1.0 + 1e-3) {
             break;
         }
-        let mid = (lo * hi).sqrt();
+        let width = hi - lo;
+        let mid = if step % 2 == 0 || halved {
+            let fraction = (target - sum(&c_lo)) as f64 / (sum(&c_hi) - sum(&c_lo)).max(1) as f64;
+            lo + width * fraction.clamp(0.05, 0.95)
+        } else if lo > 0.0 {
+            (lo * hi).sqrt()
+        } else {
+            0.5 * hi
+        };
         let c_mid: Vec<usize> = (0..solvers.len())
             .into_par_iter()
             .map(|h| {
@@ -560,13 +576,14 @@ fn harmonic_threshold(harmonics: &[SystemMatrices], target: usize) -> Result<Har
                 }
             })
             .collect::<Result<_>>()?;
-        if c_mid.iter().sum::<usize>() >= target {
+        if sum(&c_mid) >= target {
             hi = mid;
             c_hi = c_mid;
         } else {
             lo = mid;
             c_lo = c_mid;
         }
+        halved = hi - lo <= 0.5 * width;
     }
     drop(solvers);
     Ok(HarmonicThreshold {
