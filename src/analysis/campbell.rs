@@ -166,6 +166,10 @@ pub struct CampbellReport {
     /// harmonics solved in parallel) and the travelling waves (gyroscopic eigen solves and
     /// their classification, wall time).
     pub stage_seconds: Vec<SpeedCost>,
+    /// The reduced model in the spin that computed the speeds
+    /// ([`super::campbell_reduced`]); `None`: every speed was a whole analysis (`--exact`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reduction: Option<super::campbell_reduced::SpinReductionSummary>,
     /// Total wall time (s).
     pub timing_s: f64,
 }
@@ -337,21 +341,14 @@ fn critical_speeds(tracks: &[Track]) -> Vec<CriticalSpeed> {
     out
 }
 
-/// Computes the Campbell diagram of a config.
+/// Computes the Campbell diagram of a config, every speed a whole analysis (build, prestate,
+/// Lanczos, reduction: the exact reference, `campbell --exact`; the default is
+/// [`super::campbell_reduced::campbell_reduced_analysis`]).
 pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<CampbellReport> {
     let t0 = Instant::now();
-    if request.spins.is_empty() {
-        return Err(Error::Input("campbell: no speeds".into()));
-    }
-    if !(request.f_max_hz.is_finite() && request.f_max_hz > 0.0) {
-        return Err(Error::Input(format!(
-            "--f-max {}: give a positive frequency in Hz",
-            request.f_max_hz
-        )));
-    }
+    check_request(request)?;
     let radius = config.tyre.effective_rolling_radius();
-    let mut tracks: Vec<Track> = Vec::new();
-    let mut rows = Vec::new();
+    let mut per_speed = Vec::new();
     let mut seconds = Vec::new();
     let mut stages = Vec::new();
     let mut solver = None;
@@ -387,19 +384,61 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
             system: system.timing.clone(),
             waves_s: t_waves.elapsed().as_secs_f64(),
         });
-        let speed = speed_of_spin(spin, radius);
-        for m in &modes {
-            rows.extend(frame_rows(m, speed));
-        }
-        extend_tracks(&mut tracks, &modes, k, speed, count);
+        per_speed.push(modes);
         solver.get_or_insert(system.path.clone());
         previous = Some(system);
         seconds.push(t.elapsed().as_secs_f64());
     }
+    let mut report = report_of_modes(
+        request,
+        radius,
+        &per_speed,
+        solver.expect("at least one speed"),
+        seconds,
+    );
+    report.stage_seconds = stages;
+    report.timing_s = t0.elapsed().as_secs_f64();
+    Ok(report)
+}
+
+/// The checks of a request both methods share: speeds given, a positive `--f-max`.
+pub(crate) fn check_request(request: &CampbellRequest) -> Result<()> {
+    if request.spins.is_empty() {
+        return Err(Error::Input("campbell: no speeds".into()));
+    }
+    if !(request.f_max_hz.is_finite() && request.f_max_hz > 0.0) {
+        return Err(Error::Input(format!(
+            "--f-max {}: give a positive frequency in Hz",
+            request.f_max_hz
+        )));
+    }
+    Ok(())
+}
+
+/// The report of the modes of every speed (already filtered to `--f-max`): the tracks, the
+/// rows of both frames and the critical speeds. `stage_seconds`, `reduction` and `timing_s`
+/// are left for the caller.
+pub(crate) fn report_of_modes(
+    request: &CampbellRequest,
+    radius: f64,
+    per_speed: &[Vec<RotatingMode>],
+    solver: SolverPath,
+    seconds: Vec<f64>,
+) -> CampbellReport {
+    let count = request.spins.len();
+    let mut tracks: Vec<Track> = Vec::new();
+    let mut rows = Vec::new();
+    for (k, (&spin, modes)) in request.spins.iter().zip(per_speed).enumerate() {
+        let speed = speed_of_spin(spin, radius);
+        for m in modes {
+            rows.extend(frame_rows(m, speed));
+        }
+        extend_tracks(&mut tracks, modes, k, speed, count);
+    }
     let critical = critical_speeds(&tracks);
-    Ok(CampbellReport {
+    CampbellReport {
         variant: request.variant.name().to_string(),
-        solver: solver.expect("at least one speed"),
+        solver,
         rolling_radius_m: radius,
         speeds_kmh: request
             .spins
@@ -412,9 +451,10 @@ pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<C
         critical_speeds: critical,
         rows,
         seconds_per_speed: seconds,
-        stage_seconds: stages,
-        timing_s: t0.elapsed().as_secs_f64(),
-    })
+        stage_seconds: Vec::new(),
+        reduction: None,
+        timing_s: 0.0,
+    }
 }
 
 /// Spins (rad/s) of road speeds (km/h) on the config's rolling radius.
@@ -519,6 +559,9 @@ impl CampbellReport {
                 mean(&|c| c.system.projection_s),
                 mean(&|c| c.waves_s),
             ));
+        }
+        if let Some(r) = &self.reduction {
+            s.push_str(&r.describe());
         }
         s.push_str(&t.to_text());
         s.push_str(

@@ -4,6 +4,7 @@
 pub mod calibrate;
 pub mod calibrate_membrane;
 pub mod campbell;
+pub mod campbell_reduced;
 pub mod cavity;
 pub mod export;
 pub mod frf;

@@ -1739,7 +1739,7 @@ fn structural_basis(
 
 /// Projects the damped coupled system of a block onto the structural basis and the acoustic
 /// modes.
-fn project(
+pub(crate) fn project(
     matrices: &SystemMatrices,
     acoustic: Option<&AcousticModes>,
     v: &Mat<f64>,

@@ -13,8 +13,8 @@ use serde::Serialize;
 use tyrering::analysis::rotation_frf::FrfFrame;
 use tyrering::analysis::study_frf_plot;
 use tyrering::analysis::{
-    calibrate, calibrate_membrane, campbell, cavity, export, frf, mac, modes, sensitivity, study,
-    visual, wheel,
+    calibrate, calibrate_membrane, campbell, campbell_reduced, cavity, export, frf, mac, modes,
+    sensitivity, study, visual, wheel,
 };
 use tyrering::analytical::report;
 use tyrering::analytical::ring::PretensionModel;
@@ -422,6 +422,14 @@ enum Command {
         /// Draw the Campbell diagram into FILE (.png or .svg).
         #[arg(long, value_name = "FILE")]
         plot: Option<PathBuf>,
+        /// A whole analysis per speed (the exact reference) instead of the reduced model in
+        /// the spin (docs/rotation.md, "Cost").
+        #[arg(long)]
+        exact: bool,
+        /// Sample speeds of the reduced model in the spin (exact builds, equally spaced in
+        /// Omega^2 from 0 to the highest speed).
+        #[arg(long, default_value_t = campbell_reduced::DEFAULT_SAMPLES)]
+        spin_samples: usize,
         #[command(flatten)]
         solver: SolverArg,
     },
@@ -995,6 +1003,8 @@ fn run(cli: Cli) -> Result<()> {
             f_max,
             count,
             plot,
+            exact,
+            spin_samples,
             solver,
         } => {
             common.targets()?;
@@ -1019,7 +1029,11 @@ fn run(cli: Cli) -> Result<()> {
                 count,
                 solver: Some(solver.solver),
             };
-            let r = campbell::campbell_analysis(&config, &request)?;
+            let r = if exact {
+                campbell::campbell_analysis(&config, &request)?
+            } else {
+                campbell_reduced::campbell_reduced_analysis(&config, &request, spin_samples)?
+            };
             let mut text = r.to_text();
             if let Some(p) = &plot {
                 r.write_plot(p)?;
