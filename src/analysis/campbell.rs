@@ -167,7 +167,7 @@ pub struct CampbellReport {
     /// their classification, wall time).
     pub stage_seconds: Vec<SpeedCost>,
     /// The reduced model in the spin that computed the speeds
-    /// ([`super::campbell_reduced`]); `None`: every speed was a whole analysis (`--exact`).
+    /// ([`super::campbell_reduced`]); `None`: every speed was a whole analysis (`--per-speed`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reduction: Option<super::campbell_reduced::SpinReductionSummary>,
     /// Total wall time (s).
@@ -342,7 +342,7 @@ fn critical_speeds(tracks: &[Track]) -> Vec<CriticalSpeed> {
 }
 
 /// Computes the Campbell diagram of a config, every speed a whole analysis (build, prestate,
-/// Lanczos, reduction: the exact reference, `campbell --exact`; the default is
+/// Lanczos, reduction: the exact reference, `campbell --per-speed`; the default is
 /// [`super::campbell_reduced::campbell_reduced_analysis`]).
 pub fn campbell_analysis(config: &Config, request: &CampbellRequest) -> Result<CampbellReport> {
     let t0 = Instant::now();

@@ -1,5 +1,5 @@
 //! The Campbell diagram from a reduced model in the spin (`tyrering campbell`, the default;
-//! `--exact` runs [`super::campbell::campbell_analysis`], a whole analysis per speed;
+//! `--per-speed` runs [`super::campbell::campbell_analysis`], a whole analysis per speed;
 //! `docs/rotation.md`, "Cost").
 //!
 //! Per block (one harmonic on the cyclic path), the equations of the spinning tyre in the
@@ -84,7 +84,7 @@ impl SpinReductionSummary {
             .collect();
         let sizes: Vec<String> = self.basis_sizes.iter().map(|b| b.1.to_string()).collect();
         format!(
-            "reduced in the spin (`--exact`: a whole analysis per speed): exact builds at {} km/h, {:.2} s; union bases {} per block; all speeds {:.2} s{}\n\n",
+            "reduced in the spin (`--per-speed`: a whole analysis per speed): exact builds at {} km/h, {:.2} s; union bases {} per block; all speeds {:.2} s{}\n\n",
             speeds.join(", "),
             self.build_s,
             sizes.join("/"),

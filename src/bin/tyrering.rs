@@ -422,10 +422,10 @@ enum Command {
         /// Draw the Campbell diagram into FILE (.png or .svg).
         #[arg(long, value_name = "FILE")]
         plot: Option<PathBuf>,
-        /// A whole analysis per speed (the exact reference) instead of the reduced model in
-        /// the spin (docs/rotation.md, "Cost").
+        /// A whole analysis per speed (build, prestate, Lanczos: the exact reference) instead
+        /// of the reduced model in the spin (docs/rotation.md, "Cost").
         #[arg(long)]
-        exact: bool,
+        per_speed: bool,
         /// Sample speeds of the reduced model in the spin (exact builds, equally spaced in
         /// Omega^2 from 0 to the highest speed).
         #[arg(long, default_value_t = campbell_reduced::DEFAULT_SAMPLES)]
@@ -1003,7 +1003,7 @@ fn run(cli: Cli) -> Result<()> {
             f_max,
             count,
             plot,
-            exact,
+            per_speed,
             spin_samples,
             solver,
         } => {
@@ -1029,7 +1029,7 @@ fn run(cli: Cli) -> Result<()> {
                 count,
                 solver: Some(solver.solver),
             };
-            let r = if exact {
+            let r = if per_speed {
                 campbell::campbell_analysis(&config, &request)?
             } else {
                 campbell_reduced::campbell_reduced_analysis(&config, &request, spin_samples)?
