@@ -52,15 +52,12 @@ fn worst_difference(
     for &speed in &exact.speeds_kmh {
         for frame in ["rotating", "fixed"] {
             let red = rows(reduced, speed, frame);
-            let rot_of = |r: &FrameRow| {
-                rows(exact, speed, "rotating")
-                    .into_iter()
-                    .find(|x| x.label == r.label && x.n == r.n && x.direction == r.direction)
-                    .map_or(0.0, |x| x.frequency_hz)
-            };
+            // a mode's rows of the two frames are in the same order (`frame_rows`)
+            let rotating = rows(exact, speed, "rotating");
             let mut used = vec![false; red.len()];
-            for e in rows(exact, speed, frame) {
-                if rot_of(e) > f_edge || e.label.starts_with("acoustic") != acoustic {
+            for (i, e) in rows(exact, speed, frame).into_iter().enumerate() {
+                let f_rot = rotating[i].frequency_hz;
+                if f_rot > f_edge || e.label.starts_with("acoustic") != acoustic {
                     continue;
                 }
                 let best = red
@@ -83,7 +80,7 @@ fn worst_difference(
                 used[j] = true;
                 // relative to the rotating-frame frequency (the fixed one passes 0 Hz at a
                 // critical speed)
-                let d = (x.frequency_hz - e.frequency_hz).abs() / rot_of(e).max(1.0);
+                let d = (x.frequency_hz - e.frequency_hz).abs() / f_rot.max(1.0);
                 if d > worst.0 {
                     worst = (
                         d,
@@ -161,8 +158,8 @@ fn reduced_campbell_of_the_ring_matches_the_per_speed_analysis() {
     let exact = campbell_analysis(&config, &req).expect("exact");
     let reduced = campbell_reduced_analysis(&config, &req, DEFAULT_SAMPLES).expect("reduced");
     assert!(reduced.reduction.is_some() && exact.reduction.is_none());
-    // measured on this build: see docs/rotation.md ("Cost")
-    compare(&exact, &reduced, 290.0, 1e-2, 1e-2);
+    // measured: 6.0e-5 ((5,1) bwd at 225 km/h; docs/rotation.md); no cavity
+    compare(&exact, &reduced, 290.0, 5e-4, 1e-2);
 }
 
 #[test]
@@ -173,7 +170,7 @@ fn reduced_campbell_of_the_full_tyre_matches_the_per_speed_analysis() {
     let req = request(&config, Variant::Full, &speeds, 80, 300.0);
     let exact = campbell_analysis(&config, &req).expect("exact");
     let reduced = campbell_reduced_analysis(&config, &req, DEFAULT_SAMPLES).expect("reduced");
-    // measured over 0-200 km/h in steps of 10 against the per-speed analysis: structural
-    // waves within 2.1e-3, the cavity's n = 1 modes within 1.1e-2 (docs/rotation.md, "Cost")
-    compare(&exact, &reduced, 290.0, 1e-2, 5e-2);
+    // measured at these speeds: structural waves within 2.7e-3, the cavity's n = 1 modes
+    // within 2.2e-3 (over 0-200 km/h in steps of 10: 2.7e-3 and 1.0e-2; docs/rotation.md)
+    compare(&exact, &reduced, 290.0, 1e-2, 2e-2);
 }
