@@ -126,7 +126,7 @@ impl BlockFamily {
     }
 
     /// The roots `j omega`, `omega > 0.5 Hz`, of the block at `spin`, with their
-    /// displacement parts: the eigenpairs of the real first-order matrix
+    /// displacement parts: the eigenpairs of the first-order matrix
     /// `[0 I; -M_r^-1 K_r(s), -Omega M_r^-1 2 G_r]`.
     fn roots(&self, spin: f64) -> Result<Vec<(f64, Vec<c64>)>> {
         let m = self.minv_g.nrows();
@@ -134,20 +134,22 @@ impl BlockFamily {
             return Ok(Vec::new());
         }
         let w = self.weights(spin * spin);
-        let mut a = Mat::<f64>::zeros(2 * m, 2 * m);
+        // complex arithmetic as `ReducedModel::decompose` (the complex Schur form): faer's
+        // real Schur iteration did not terminate on one of these matrices (its 2x2 block swaps
+        // in the aggressive early deflation, `--spin-samples 2`)
+        let mut a = Mat::<c64>::zeros(2 * m, 2 * m);
         for i in 0..m {
-            a[(i, m + i)] = 1.0;
-        }
-        for (wi, mk) in w.iter().zip(&self.minv_k) {
-            for j in 0..m {
-                for i in 0..m {
-                    a[(m + i, j)] -= wi * mk[(i, j)];
-                }
-            }
+            a[(i, m + i)] = c64::new(1.0, 0.0);
         }
         for j in 0..m {
             for i in 0..m {
-                a[(m + i, m + j)] = -spin * self.minv_g[(i, j)];
+                let k: f64 = w
+                    .iter()
+                    .zip(&self.minv_k)
+                    .map(|(wi, mk)| wi * mk[(i, j)])
+                    .sum();
+                a[(m + i, j)] = c64::new(-k, 0.0);
+                a[(m + i, m + j)] = c64::new(-spin * self.minv_g[(i, j)], 0.0);
             }
         }
         if !a.norm_max().is_finite() {
