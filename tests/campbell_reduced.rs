@@ -170,7 +170,7 @@ fn reduced_campbell_of_the_full_tyre_matches_the_per_speed_analysis() {
     let req = request(&config, Variant::Full, &speeds, 80, 300.0);
     let exact = campbell_analysis(&config, &req).expect("exact");
     let reduced = campbell_reduced_analysis(&config, &req, DEFAULT_SAMPLES).expect("reduced");
-    // measured at these speeds: structural waves within 2.7e-3, the cavity's n = 1 modes
-    // within 2.2e-3 (over 0-200 km/h in steps of 10: 2.7e-3 and 1.0e-2; docs/rotation.md)
+    // measured at these speeds: structural waves within 1.8e-3, the cavity's n = 1 modes
+    // within 6.6e-3 (over 0-200 km/h in steps of 10: 2.6e-3 and 1.2e-2; docs/rotation.md)
     compare(&exact, &reduced, 290.0, 1e-2, 2e-2);
 }
