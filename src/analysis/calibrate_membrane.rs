@@ -30,17 +30,18 @@
 //! # Undamped targets
 //!
 //! The springs match the damped frequencies, which their dashpots (Eq. 25, from the measured
-//! damping ratios) keep within 0.2 % of the undamped ones. The wall's hysteretic damping is
-//! taken from its material stiffness on the *reference* geometry
-//! ([`crate::model::structural::StructuralModel::hysteretic_stiffness`]), which is right for the
-//! treadband's 1 % prestrain but not for a wall that rotates and bulges by tens of degrees
-//! under inflation: near the calibrated moduli (`E_m` = 7e9 Pa) it gives damping ratios of
-//! 15 % ((1,0)) and 25 % (axial) and damped frequencies 8 % and 35 % above the undamped ones
-//! (measured: 4.5 % and 1.9 %); at the calibrated moduli the damped axial mode is not paired. The membrane is
-//! therefore calibrated on the undamped natural frequencies that the measured damped
-//! frequencies and damping ratios give by Eq. 25, `omega = Omega / sqrt(1 - xi^2)` (as the
-//! paper derives its springs from them, Section 3.3); the report gives the damped modes of
-//! the calibrated model for information.
+//! damping ratios) keep within 0.2 % of the undamped ones. The membrane is calibrated on the
+//! undamped natural frequencies that the measured damped frequencies and damping ratios give
+//! by Eq. 25, `omega = Omega / sqrt(1 - xi^2)` (as the paper derives its springs from them,
+//! Section 3.3); the report gives the damped modes of the calibrated model for information.
+//! The choice was made when the wall's loss matrix was its stiffness on the *reference*
+//! geometry, which gave the calibrated model damping ratios of 15-27 % and an unpaired
+//! damped axial mode. The loss matrix is now the material tangent at the inflated state
+//! ([`crate::model::structural::StructuralModel::hysteretic_stiffness`]): the calibrated
+//! model's damping ratios are 1.4 / 4.1 / 2.8 % (axial / torsion / (1,0); measured 1.87 /
+//! 6.39 / 4.49 %) and its damped frequencies lie 0.06-0.1 % above its undamped ones
+//! (docs/sidewall.md). Calibrating on the damped frequencies, as the springs are, would now
+//! work; it is left open.
 //!
 //! # Iteration
 //!

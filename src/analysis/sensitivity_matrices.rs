@@ -63,7 +63,7 @@ pub fn block_matrices(config: &Config, nominal: &TyreSystem) -> Result<Vec<Syste
                 tangent: cp.tangent,
                 mass: sector.mass(),
                 damping: sector.damping(),
-                hysteretic: sector.hysteretic_stiffness(),
+                hysteretic: cp.prestate.hysteretic_stiffness(&sector),
                 cavity: cavity.as_ref().map(acoustic),
                 gyroscopic: sector.gyroscopic(),
             };
@@ -114,7 +114,7 @@ pub fn block_matrices_on_nominal_geometry(
                 tangent: cp.tangent,
                 mass: sector.mass(),
                 damping: sector.damping(),
-                hysteretic: sector.hysteretic_stiffness(),
+                hysteretic: cp.prestate.hysteretic_stiffness(&sector),
                 cavity: None,
                 gyroscopic: sector.gyroscopic(),
             };
@@ -294,21 +294,32 @@ impl PartBlocks {
         // the other parts are dropped below
         let _ = original.pattern();
         let mut model = original.clone();
+        // the part states of the prestate, kept with their parts below (the loss matrix is
+        // taken at the prestate, `Prestate::hysteretic_stiffness`)
+        let mut states = system.prestate.loss_states(&model).into_owned();
         let part = match which {
             PartMatrix::Mass(part) | PartMatrix::Loss(part) => part,
             PartMatrix::Dashpot(_) => Part::SidewallLumped,
         };
-        match part {
-            Part::Ring => model.parts.retain(|p| p.name == "ring"),
-            Part::Wheel => model.parts.retain(|p| p.name == "wheel"),
-            Part::SidewallLumped => model.parts.clear(),
-        }
+        let keep: Vec<bool> = model
+            .parts
+            .iter()
+            .map(|p| match part {
+                Part::Ring => p.name == "ring",
+                Part::Wheel => p.name == "wheel",
+                Part::SidewallLumped => false,
+            })
+            .collect();
+        let mut kept = keep.iter().copied();
+        model.parts.retain(|_| kept.next().unwrap_or(false));
+        let mut kept = keep.iter().copied();
+        states.retain(|_| kept.next().unwrap_or(false));
         if part != Part::SidewallLumped {
             model.lumped_masses.clear();
         }
         let a = match which {
             PartMatrix::Mass(_) => model.mass(),
-            PartMatrix::Loss(_) => model.hysteretic_stiffness(),
+            PartMatrix::Loss(_) => model.hysteretic_stiffness(&states),
             PartMatrix::Dashpot(direction) => {
                 // only this direction's dashpots (the damping matrix is linear in them)
                 for link in &mut model.links {

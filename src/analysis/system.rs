@@ -661,7 +661,7 @@ impl TyreSystem {
                     tangent: cp.tangent,
                     mass: sector.mass(),
                     damping: sector.damping(),
-                    hysteretic: sector.hysteretic_stiffness(),
+                    hysteretic: cp.prestate.hysteretic_stiffness(&sector),
                     cavity: None,
                     gyroscopic: sector.gyroscopic(),
                 };
@@ -1664,7 +1664,7 @@ impl TyreSystem {
             self.mass(),
             &self.structure.damping(),
             self.structure.gyroscopic().as_ref(),
-            &self.structure.hysteretic_stiffness(),
+            &self.prestate.hysteretic_stiffness(&self.structure),
             self.cavity.as_ref().map(Into::into),
             true,
         )

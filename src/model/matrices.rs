@@ -54,7 +54,7 @@ impl SystemMatrices {
             tangent: prestate.tangent.clone(),
             mass: mass.clone(),
             damping: structure.damping(),
-            hysteretic: structure.hysteretic_stiffness(),
+            hysteretic: prestate.hysteretic_stiffness(structure),
             cavity: cavity.map(|c| AcousticMatrices {
                 stiffness: c.stiffness.clone(),
                 mass: c.mass.clone(),

@@ -69,6 +69,30 @@ impl Prestate {
     }
 }
 
+impl Prestate {
+    /// The part states the hysteretic stiffness is taken at
+    /// ([`StructuralModel::hysteretic_stiffness`]): the inflated state of a nonlinear
+    /// prestate; the reference state otherwise (the linearized prestate's tangent is on the
+    /// reference geometry, and without prestress there is no other state).
+    pub fn loss_states<'a>(
+        &'a self,
+        model: &StructuralModel,
+    ) -> std::borrow::Cow<'a, [ShellMeshState]> {
+        match self.kind {
+            PrestressKind::Nonlinear => std::borrow::Cow::Borrowed(&self.states),
+            PrestressKind::Linearized | PrestressKind::None => {
+                std::borrow::Cow::Owned(model.reference_state())
+            }
+        }
+    }
+
+    /// The hysteretic stiffness of `model` (the whole model, or its sector model) at this
+    /// prestate ([`StructuralModel::hysteretic_stiffness`]).
+    pub fn hysteretic_stiffness(&self, model: &StructuralModel) -> SparseColMat<usize, f64> {
+        model.hysteretic_stiffness(&self.loss_states(model))
+    }
+}
+
 struct Inflation<'a> {
     model: &'a StructuralModel,
     states: Vec<ShellMeshState>,

@@ -195,6 +195,8 @@ impl StructuralModel {
     /// free equations, assembled from the elements that touch the clamp.
     pub fn clamp_reaction_rows(&self, prestate: &Prestate) -> Vec<ReactionRow> {
         let mut rows: BTreeMap<(usize, usize), [BTreeMap<usize, f64>; 3]> = BTreeMap::new();
+        // the hysteretic rows as `StructuralModel::hysteretic_stiffness` assembles them
+        let loss_states = prestate.loss_states(self);
         for (pi, part) in self.parts.iter().enumerate() {
             if part.mesh.node_set(WHEEL_CLAMP).is_empty() {
                 continue;
@@ -206,7 +208,10 @@ impl StructuralModel {
                 }
                 let el = &part.assembly.elements()[e];
                 let k = self.element_tangent(pi, part, e, prestate);
-                let h = el.stiffness() * part.loss_factor;
+                let nodes = el.nodes();
+                let h = el.material_tangent(
+                    &loss_states[pi].element_state(&[nodes[0], nodes[1], nodes[2], nodes[3]]),
+                ) * part.loss_factor;
                 let m = el.mass(self.mass_kind);
                 for i in 0..24 {
                     if dofs[i].is_some() {

@@ -493,18 +493,24 @@ impl StructuralModel {
         self.pattern().to_faer(v)
     }
 
-    /// Hysteretic stiffness `sum_parts eta_part K_material,part` (the imaginary part of the
-    /// complex stiffness for E* = E'(1 + j eta), Eqs. 23-24), from the material stiffness on
-    /// the reference geometry (the prestrain of ~1 % changes it by O(1 %) of eta).
-    pub fn hysteretic_stiffness(&self) -> SparseColMat<usize, f64> {
+    /// Hysteretic stiffness `H = sum_parts eta_part K_material,part(state)`: the imaginary
+    /// part of the complex stiffness for `E* = E'(1 + j eta)` (Eqs. 23-24), on each part's
+    /// *material* (elastic) tangent at the prestate `states` (one per part,
+    /// [`crate::element::shell::Mitc4::material_tangent`]). A loss factor scales the
+    /// material's elastic strain energy of a small motion (Ungar & Kerwin, "Loss factors of
+    /// viscoelastic systems in terms of energy concepts", JASA 34, 1962; Nashif, Jones &
+    /// Henderson, *Vibration Damping*, 1985, Sec. 3.5 and Ch. 5), so `H` carries neither the
+    /// geometric (prestress) stiffness of the inflation tension nor the follower-pressure
+    /// load stiffness, and is taken on the inflated configuration: the membrane sidewall
+    /// bulges from 61 to 87 deg, and its reference-geometry stiffness would be a different
+    /// matrix. On the reference state it is `sum eta K_linear`. See
+    /// [`super::prestress::Prestate::loss_states`] for the states to pass.
+    pub fn hysteretic_stiffness(&self, states: &[ShellMeshState]) -> SparseColMat<usize, f64> {
         let mut v = self.pattern().zeros();
-        for p in &self.parts {
+        for (p, st) in self.parts.iter().zip(states) {
             if p.loss_factor > 0.0 {
-                let eta = p.loss_factor;
                 p.assembly
-                    .add_matrices(self.plan(), p.first_block, &mut v, |_, el| {
-                        el.stiffness() * eta
-                    });
+                    .add_material_tangent(st, p.loss_factor, self.plan(), p.first_block, &mut v);
             }
         }
         self.pattern().to_faer(v)

@@ -341,6 +341,21 @@ impl ShellAssembly {
         });
     }
 
+    /// Adds the material (elastic) tangent of every element at `state`, times `scale`
+    /// ([`Mitc4::material_tangent`]).
+    pub fn add_material_tangent(
+        &self,
+        state: &ShellMeshState,
+        scale: f64,
+        plan: &ScatterPlan,
+        first_block: usize,
+        values: &mut [f64],
+    ) {
+        self.add_matrices(plan, first_block, values, |_, el| {
+            el.material_tangent(&state.element_state(&el_nodes(el))) * scale
+        });
+    }
+
     /// Adds the internal force (into `force`, by free equation) and the tangent at `state`.
     pub fn add_internal_force_and_tangent(
         &self,

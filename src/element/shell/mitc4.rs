@@ -878,6 +878,23 @@ impl Mitc4 {
     /// moment of the returned force); use it as is for Newton iterations (quadratic
     /// convergence) and symmetrize it for an eigenvalue analysis about an equilibrium.
     pub fn internal_force_and_tangent(&self, st: &ElementState) -> (Vector24, Matrix24) {
+        self.force_and_tangent(st, true)
+    }
+
+    /// The material (elastic) part of the tangent at a state: `sum_g w_g B(q)^T C B(q)` with
+    /// the strain gradients `B(q)` of the current configuration, the EAS-4 condensation and
+    /// the drilling penalty's `gamma_d w_g g g^T`; without the initial-stress (geometric)
+    /// terms `sum_i S_i Delta delta e_i` of [`Mitc4::internal_force_and_tangent`]. It is the
+    /// second variation of the strain energy `1/2 e^T C e` with the strains frozen at their
+    /// first variation, i.e. the stiffness of the elastic strain energy of a small motion
+    /// about the state (Bathe, *Finite Element Procedures*, 2nd ed., Sec. 6.2.3:
+    /// the incremental `K_L` against the initial-stress `K_NL`). Symmetric; equals [`Mitc4::stiffness`] at the reference state.
+    pub fn material_tangent(&self, st: &ElementState) -> Matrix24 {
+        self.force_and_tangent(st, false).1
+    }
+
+    /// Internal force and the tangent, with (`geometric`) or without its initial-stress part.
+    fn force_and_tangent(&self, st: &ElementState, geometric: bool) -> (Vector24, Matrix24) {
         let (x, d) = self.current(st);
         let (mut es, bs) = self.strains(&x, &d);
         self.enhance(&mut es);
@@ -898,7 +915,12 @@ impl Mitc4 {
             k += b0.transpose() * cb0 + bk.transpose() * cbk;
             *sw = s * w;
             let c = w * self.drilling_modulus;
-            let (ed, gdr) = self.drilling(g, &x, st, Some((&mut k, c, false)));
+            let hessian = if geometric {
+                Some((&mut k, c, false))
+            } else {
+                None
+            };
+            let (ed, gdr) = self.drilling(g, &x, st, hessian);
             f += gdr * (c * ed);
             k += gdr * gdr.transpose() * c;
         }
@@ -913,7 +935,9 @@ impl Mitc4 {
             }
             k -= l.transpose() * hl;
         }
-        self.add_geometric(&mut k, &x, &d, &s_w, false);
+        if geometric {
+            self.add_geometric(&mut k, &x, &d, &s_w, false);
+        }
         (f, k)
     }
 
