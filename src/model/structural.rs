@@ -509,8 +509,13 @@ impl StructuralModel {
         let mut v = self.pattern().zeros();
         for (p, st) in self.parts.iter().zip(states) {
             if p.loss_factor > 0.0 {
-                p.assembly
-                    .add_material_tangent(st, p.loss_factor, self.plan(), p.first_block, &mut v);
+                p.assembly.add_material_tangent(
+                    st,
+                    p.loss_factor,
+                    self.plan(),
+                    p.first_block,
+                    &mut v,
+                );
             }
         }
         self.pattern().to_faer(v)
