@@ -222,19 +222,21 @@ fn damped_membrane_modes_cyclic_equal_3d() {
     ];
     // ring-only measured 3.3e-12 (damped frequency) and 2.3e-9 (damping ratio, relative:
     // the refinement's backward error on the heavily damped wall modes, zeta up to 0.35)
-    for (variant, tol_f, tol_z) in [
-        (Variant::RingOnly, 1e-10, 1e-8),
-        (Variant::NoCavity, 1e-7, 1e-7),
+    // (no-cavity: the lowest 8 modes, each refined on the 3-D path by sparse LUs of the
+    // whole wheel-and-tyre model; measured 2.4e-9 and 2.0e-8 on 20)
+    for (variant, tol_f, tol_z, modes) in [
+        (Variant::RingOnly, 1e-10, 1e-8, 20),
+        (Variant::NoCavity, 1e-7, 1e-7, 8),
     ] {
         let damped = |solver| {
             // both paths refine every mode to an exact eigenpair of its block (the 3-D
             // path's reduced basis differs from the cyclic path's harmonic bases)
-            let s = system_refined(COARSE, variant, solver, 24, Some(true));
+            let s = system_refined(COARSE, variant, solver, modes + 4, Some(true));
             let u = s.undamped_modes().expect("modes");
             let c = s.matched_complex_modes(&u).expect("complex");
             u.iter()
                 .zip(c)
-                .take(20)
+                .take(modes)
                 .map(|(m, c)| {
                     let c = c.expect("paired");
                     (m.id.label.clone(), c.damped_frequency_hz, c.damping_ratio)
