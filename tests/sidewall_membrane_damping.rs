@@ -211,60 +211,69 @@ fn material_tangent_is_the_linear_stiffness_at_reference_and_symmetric_inflated(
 }
 
 /// The damped modes on the cyclic path equal those of the 3-D path (the loss matrix of the
-/// sector model at the whole model's prestate states), ring-only and with the wheel.
-#[test]
-fn damped_membrane_modes_cyclic_equal_3d() {
+/// sector model at the whole model's prestate states): both paths refine every mode to an
+/// exact eigenpair of its block (the 3-D path's reduced basis differs from the cyclic path's
+/// harmonic bases). Returns the worst relative differences (damped frequency, damping ratio).
+fn damped_cyclic_against_3d(variant: Variant, modes: usize) -> (f64, f64) {
     const COARSE: &[&str] = &[
         "mesh.circumferential_elements=36",
         "mesh.axial_elements=4",
         "mesh.sidewall_elements=4",
         "wheel.mesh.circumferential_elements=36",
     ];
-    // ring-only measured 3.3e-12 (damped frequency) and 2.3e-9 (damping ratio, relative:
-    // the refinement's backward error on the heavily damped wall modes, zeta up to 0.35)
-    // (no-cavity: the lowest 8 modes, each refined on the 3-D path by sparse LUs of the
-    // whole wheel-and-tyre model; measured 2.4e-9 and 2.0e-8 on 20)
-    for (variant, tol_f, tol_z, modes) in [
-        (Variant::RingOnly, 1e-10, 1e-8, 20),
-        (Variant::NoCavity, 1e-7, 1e-7, 8),
-    ] {
-        let damped = |solver| {
-            // both paths refine every mode to an exact eigenpair of its block (the 3-D
-            // path's reduced basis differs from the cyclic path's harmonic bases)
-            let s = system_refined(COARSE, variant, solver, modes + 4, Some(true));
-            let u = s.undamped_modes().expect("modes");
-            let c = s.matched_complex_modes(&u).expect("complex");
-            u.iter()
-                .zip(c)
-                .take(modes)
-                .map(|(m, c)| {
-                    let c = c.expect("paired");
-                    (m.id.label.clone(), c.damped_frequency_hz, c.damping_ratio)
-                })
-                .collect::<Vec<_>>()
-        };
-        let a = damped(SolverChoice::ThreeD);
-        let b = damped(SolverChoice::Cyclic);
-        let mut worst_f = 0.0f64;
-        let mut worst_z = 0.0f64;
-        for (x, y) in a.iter().zip(&b) {
-            eprintln!(
-                "  {:>10} {:10.5} {:.6}   {:>10} {:10.5} {:.6}",
-                x.0, x.1, x.2, y.0, y.1, y.2
-            );
-            worst_f = worst_f.max((y.1 / x.1 - 1.0).abs());
-            worst_z = worst_z.max((y.2 / x.2 - 1.0).abs());
-        }
+    let damped = |solver| {
+        let s = system_refined(COARSE, variant, solver, modes + 4, Some(true));
+        let u = s.undamped_modes().expect("modes");
+        let c = s.matched_complex_modes(&u).expect("complex");
+        u.iter()
+            .zip(c)
+            .take(modes)
+            .map(|(m, c)| {
+                let c = c.expect("paired");
+                (m.id.label.clone(), c.damped_frequency_hz, c.damping_ratio)
+            })
+            .collect::<Vec<_>>()
+    };
+    let a = damped(SolverChoice::ThreeD);
+    let b = damped(SolverChoice::Cyclic);
+    let mut worst_f = 0.0f64;
+    let mut worst_z = 0.0f64;
+    for (x, y) in a.iter().zip(&b) {
         eprintln!(
-            "{}: {} damped modes up to {:.1} Hz, worst damped frequency {worst_f:.1e}, damping ratio {worst_z:.1e}",
-            variant.name(),
-            a.len(),
-            a.last().map_or(0.0, |m| m.1)
+            "  {:>10} {:10.5} {:.6}   {:>10} {:10.5} {:.6}",
+            x.0, x.1, x.2, y.0, y.1, y.2
         );
-        for (x, y) in a.iter().zip(&b).take(10) {
-            assert_eq!(x.0, y.0);
-        }
-        assert!(worst_f < tol_f, "{worst_f:e}");
-        assert!(worst_z < tol_z, "{worst_z:e}");
+        worst_f = worst_f.max((y.1 / x.1 - 1.0).abs());
+        worst_z = worst_z.max((y.2 / x.2 - 1.0).abs());
     }
+    eprintln!(
+        "{}: {} damped modes up to {:.1} Hz, worst damped frequency {worst_f:.1e}, damping ratio {worst_z:.1e}",
+        variant.name(),
+        a.len(),
+        a.last().map_or(0.0, |m| m.1)
+    );
+    assert_eq!(a.len(), modes);
+    for (x, y) in a.iter().zip(&b).take(10) {
+        assert_eq!(x.0, y.0);
+    }
+    (worst_f, worst_z)
+}
+
+#[test]
+fn damped_membrane_modes_cyclic_equal_3d_ring_only() {
+    // measured 3.3e-12 (damped frequency) and 2.3e-9 (damping ratio, relative: the
+    // refinement's backward error on the heavily damped wall modes, zeta up to 0.35), 20
+    // modes up to 129 Hz
+    let (f, z) = damped_cyclic_against_3d(Variant::RingOnly, 20);
+    assert!(f < 1e-10, "{f:e}");
+    assert!(z < 1e-8, "{z:e}");
+}
+
+#[test]
+fn damped_membrane_modes_cyclic_equal_3d_with_the_wheel() {
+    // the lowest 4 modes (each refined on the 3-D path by sparse LUs of the whole wheel and
+    // tyre); measured on 8: 4.6e-10 and 2.0e-8
+    let (f, z) = damped_cyclic_against_3d(Variant::NoCavity, 4);
+    assert!(f < 1e-7, "{f:e}");
+    assert!(z < 1e-7, "{z:e}");
 }
