@@ -131,6 +131,10 @@ fn the_inflated_membrane_tyre_is_reciprocal_the_open_band_not() {
         reciprocity_deviation(&["sidewall.model=membrane", "prestress.pressure_surface=mid"]);
     let open = reciprocity_deviation(&["prestress.pressure_surface=mid"]);
     println!("worst deviation: closed {closed:.2e}, open {open:.2e}");
-    assert!(closed < 5e-8, "closed vessel: {closed:e}");
+    // measured 6.4e-8 (6.5e-9 while the wall's loss matrix was its reference-geometry
+    // stiffness: the walls' damping ratios fell from about 5 % to 1 % with the material
+    // tangent at the inflated state, the peaks are sharper and the direct solve's round-off
+    // grows with them); the open band 1.1
+    assert!(closed < 3e-7, "closed vessel: {closed:e}");
     assert!(open > 1e-2, "open band: {open:e}");
 }
