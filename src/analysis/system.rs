@@ -696,7 +696,7 @@ impl TyreSystem {
                     tangent: cp.tangent,
                     mass: sector.mass(),
                     damping: sector.damping(),
-                    hysteretic: sector.hysteretic_stiffness(),
+                    hysteretic: cp.prestate.hysteretic_stiffness(&sector),
                     cavity: None,
                     gyroscopic: sector.gyroscopic(),
                 };
@@ -1708,7 +1708,7 @@ impl TyreSystem {
             self.mass(),
             &self.structure.damping(),
             self.structure.gyroscopic().as_ref(),
-            &self.structure.hysteretic_stiffness(),
+            &self.prestate.hysteretic_stiffness(&self.structure),
             self.cavity.as_ref().map(Into::into),
             true,
         )
