@@ -248,10 +248,6 @@ pub fn structural_modes_like(
     request: EigenRequest,
     template: Option<&crate::solve::factor::SymmetricFactorization>,
 ) -> Result<StructuralModes> {
-    let _stage = crate::progress::stage(format!(
-        "structural modes ({} DOFs, block Lanczos)",
-        mass.nrows()
-    ));
     let split = symmetric_split(tangent)?;
     structural_modes_of_split(tangent, &split, mass, request, template, true)
 }
@@ -267,6 +263,10 @@ pub fn structural_modes_of_split(
     template: Option<&crate::solve::factor::SymmetricFactorization>,
     check_symmetry: bool,
 ) -> Result<StructuralModes> {
+    let _stage = crate::progress::stage(format!(
+        "structural modes ({} DOFs, block Lanczos)",
+        mass.nrows()
+    ));
     let n = mass.nrows();
     let kt = tangent;
     let (ks, a, anti_norm) = (&split.0, &split.1, split.2);
