@@ -1,5 +1,5 @@
 //! `tyrering sweep --frf SPEC` (issue 14): every run's FRF peak in a band is the `frf`
-//! command's largest magnitude over the same band for the same config, to a few ulps; the mode
+//! command's largest magnitude over the same band for the same config, bit for bit; the mode
 //! rows are those of the sweep without `--frf`; a bad spec stops the command with exit code 2,
 //! the field named, before any run and without an output file.
 
@@ -67,7 +67,7 @@ fn frf_command_max(dir: &std::path::Path, pressure: &str, args: &[&str]) -> (f64
 }
 
 #[test]
-fn sweep_frf_peaks_equal_the_frf_commands_maxima_to_round_off() {
+fn sweep_frf_peaks_equal_the_frf_commands_maxima_bit_for_bit() {
     let d = tmpdir("peaks");
     let with = d.join("with.csv");
     let json = d.join("with.json");
@@ -181,15 +181,7 @@ fn sweep_frf_peaks_equal_the_frf_commands_maxima_to_round_off() {
             r[c_label],
             r[c_ref]
         );
-        // the same computation on the same config: bit-equal as a rule, but one CI run under
-        // load gave a last-bit difference (11.52679077840182 vs 11.526790778401821) between
-        // the sweep's run, analysed while another run shares the thread pool, and the command,
-        // so the bound is a few ulps (the source of that round-off is not yet traced)
-        assert!(
-            (peak - m).abs() <= 4.0 * f64::EPSILON * m.abs(),
-            "{}: |H| {peak:e} against {m:e}",
-            r[c_label]
-        );
+        assert_eq!(peak.to_bits(), m.to_bits(), "{}: |H|", r[c_label]);
         assert_eq!(peak_hz, f, "{}: frequency", r[c_label]);
         assert!((level - 20.0 * (m / references[spec]).log10()).abs() < 1e-12);
         assert_eq!(r[c_status], "ok");
