@@ -186,7 +186,8 @@ fn sweep_frf_peaks_equal_the_frf_commands_maxima_bit_for_bit() {
         assert!((level - 20.0 * (m / references[spec]).log10()).abs() < 1e-12);
         assert_eq!(r[c_status], "ok");
         assert_eq!(r[c_msg].contains("edge"), edge, "{}", r[c_msg]);
-        // the JSON row holds the same numbers
+        // the JSON row holds the same numbers (read exactly: serde_json's `float_roundtrip`,
+        // Cargo.toml; its default parser may miss the nearest double by one ulp)
         assert_eq!(json_frf[i]["peak_magnitude"].as_f64().unwrap(), peak);
         assert_eq!(json_frf[i]["frequency_hz"].as_f64().unwrap(), peak_hz);
     }
