@@ -41,7 +41,7 @@ use faer::{c64, Mat};
 use serde::Serialize;
 
 use super::campbell::{check_request, report_of_modes, CampbellReport, CampbellRequest};
-use super::modal::{basis_size, spmm};
+use super::modal::{basis_size, m_orthonormal_extension_deflated};
 use super::rotation::{classify, ring_equations, rotating_modes, RotatingMode};
 use super::system::{add_static_acoustic_corrections, project, SystemOptions, TyreSystem};
 use crate::config::Config;
@@ -183,58 +183,6 @@ impl BlockFamily {
 /// Rayleigh quotient).
 pub const UNION_DEFLATION: f64 = 1e-8;
 
-/// The M-orthonormal union of `phi` (M-orthonormal) and the columns of `y`: each column scaled
-/// to unit M-norm and M-orthogonalized against `phi` twice (classical Gram-Schmidt with
-/// re-orthogonalization), the set orthonormalized through the eigendecomposition of its
-/// Gram matrix, keeping the directions whose new part exceeds [`UNION_DEFLATION`]. The
-/// construction of [`super::modal::m_orthonormal_extension`] with a deflation suited to a
-/// union of nearly equal subspaces.
-fn union_extension(
-    m: &faer::sparse::SparseColMat<usize, f64>,
-    phi: &Mat<f64>,
-    y: &Mat<f64>,
-) -> Mat<f64> {
-    let mut y = y.clone();
-    let my = spmm(m, &y);
-    for k in 0..y.ncols() {
-        let nrm2: f64 = (0..y.nrows()).map(|i| y[(i, k)] * my[(i, k)]).sum();
-        if nrm2 > 0.0 && nrm2.is_finite() {
-            let scale = 1.0 / nrm2.sqrt();
-            for i in 0..y.nrows() {
-                y[(i, k)] *= scale;
-            }
-        }
-    }
-    for _ in 0..2 {
-        let my = spmm(m, &y);
-        let c = phi.transpose() * &my;
-        y -= phi * &c;
-    }
-    let my = spmm(m, &y);
-    let g = y.transpose() * &my;
-    let g = Mat::<f64>::from_fn(g.nrows(), g.ncols(), |i, j| 0.5 * (g[(i, j)] + g[(j, i)]));
-    if g.nrows() == 0 {
-        return phi.clone();
-    }
-    let Ok(evd) = g.self_adjoint_eigen(faer::Side::Lower) else {
-        return phi.clone();
-    };
-    let (sv, u) = (evd.S(), evd.U());
-    let keep: Vec<usize> = (0..g.nrows())
-        .filter(|&i| sv[i] > UNION_DEFLATION)
-        .collect();
-    let mut out = Mat::<f64>::zeros(y.nrows(), phi.ncols() + keep.len());
-    out.get_mut(.., 0..phi.ncols()).copy_from(phi);
-    for (c, &i) in keep.iter().enumerate() {
-        let col = &y * u.col(i);
-        let scale = 1.0 / sv[i].sqrt();
-        for r in 0..y.nrows() {
-            out[(r, phi.ncols() + c)] = col[r] * scale;
-        }
-    }
-    out
-}
-
 /// The reduced model in the spin of a config (module docs).
 pub struct SpinReducedModel {
     /// The system the modes are classified on: the highest sample's, each block's basis,
@@ -336,7 +284,12 @@ impl SpinReducedModel {
             // the union basis: the block's own first, then the others' (M-orthonormal)
             let mut union = block.basis.clone();
             for (_, b) in &others {
-                union = union_extension(&block.matrices.mass, &union, &b.basis);
+                union = m_orthonormal_extension_deflated(
+                    &block.matrices.mass,
+                    &union,
+                    &b.basis,
+                    UNION_DEFLATION,
+                );
             }
             // the acoustic basis: the rigid-wall modes and the quasi-static pressures of the
             // union's wall motions (as `TyreSystem::build` makes them of its own basis)

@@ -83,6 +83,17 @@ pub fn m_orthonormal_extension(
     phi: &Mat<f64>,
     y: &Mat<f64>,
 ) -> Mat<f64> {
+    m_orthonormal_extension_deflated(m, phi, y, 1e-12)
+}
+
+/// [`m_orthonormal_extension`] keeping the directions whose new squared M-norm (of a unit
+/// column) exceeds `deflation` (1e-12 there: a new part above 1e-6 of the column).
+pub fn m_orthonormal_extension_deflated(
+    m: &SparseColMat<usize, f64>,
+    phi: &Mat<f64>,
+    y: &Mat<f64>,
+    deflation: f64,
+) -> Mat<f64> {
     let mut y = y.clone();
     {
         let my = spmm(m, &y);
@@ -115,7 +126,7 @@ pub fn m_orthonormal_extension(
     let s = evd.S();
     let u = evd.U();
     // unit columns: the Gram eigenvalues measure the new (squared) norm
-    let keep: Vec<usize> = (0..g.nrows()).filter(|&i| s[i] > 1e-12).collect();
+    let keep: Vec<usize> = (0..g.nrows()).filter(|&i| s[i] > deflation).collect();
     let mut ext = Mat::<f64>::zeros(y.nrows(), keep.len());
     for (c, &i) in keep.iter().enumerate() {
         let scale = 1.0 / s[i].sqrt();
